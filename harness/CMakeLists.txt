@@ -1,0 +1,75 @@
+# Layers, each a static library with only the dependencies it needs:
+#   sc_core   diagnostics, exit statuses, tolerance data, plain images (no deps)
+#   sc_cases  YAML case files -> CaseSpec (the only user of yaml-cpp)
+#   sc_lint   glslang-based linter (the only user of glslang)
+#   sc_render Renderer interface, uniform binding, OSMesa (the only user of GL)
+#   sc_image  PNG/EXR I/O and comparison (the only user of OpenImageIO)
+#   sc_run    running cases: the case runner and the forked worker pool
+#   sc_report console, JSON and JUnit reports
+# Two executables: `shadercheck` (CLI; lints in-process, links no image or GL
+# library so an editor's lint-on-save stays cheap) and `shadercheck-engine`
+# (run, bless, render; `shadercheck` execs it for those commands).
+
+add_library(sc_core STATIC
+  core/diagnostic.cpp
+  core/text_util.cpp
+  core/tolerance.cpp
+  core/mesa_log.cpp)
+target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(sc_cases STATIC
+  cases/case_loader.cpp)
+target_link_libraries(sc_cases PUBLIC sc_core PRIVATE yaml-cpp)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lint/CMakeLists.txt)
+  add_subdirectory(lint)
+endif()
+
+# Matching case values to a program's uniforms needs no GL: kept apart so the
+# linter (--cases) can check bindings without linking a renderer.
+add_library(sc_binding STATIC
+  render/glsl_type.cpp
+  render/uniform_binder.cpp)
+target_link_libraries(sc_binding PUBLIC sc_core sc_cases)
+
+add_library(sc_render STATIC
+  render/scene.cpp
+  render/cube_mesh.cpp
+  render/osmesa_renderer.cpp)
+target_link_libraries(sc_render PUBLIC sc_core sc_cases sc_binding PRIVATE glm::glm PkgConfig::OSMESA)
+target_compile_definitions(sc_render PRIVATE GL_GLEXT_PROTOTYPES)
+
+add_library(sc_image STATIC
+  image/image_io.cpp
+  image/compare.cpp)
+target_link_libraries(sc_image PUBLIC sc_core PRIVATE OpenImageIO::OpenImageIO)
+
+add_library(sc_report STATIC
+  report/case_result.cpp
+  report/result_json.cpp
+  report/junit.cpp
+  report/console.cpp)
+target_link_libraries(sc_report PUBLIC sc_core PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(sc_run STATIC
+  run/case_runner.cpp
+  run/worker_pool.cpp
+  run/batch.cpp)
+target_link_libraries(sc_run PUBLIC sc_core sc_cases sc_render sc_image sc_report)
+
+if(TARGET sc_lint)
+add_executable(shadercheck
+  cli/main.cpp
+  cli/command_table.cpp
+  cli/cmd_lint.cpp)
+target_link_libraries(shadercheck PRIVATE sc_core sc_lint CLI11::CLI11)
+endif()
+
+add_executable(shadercheck-engine
+  cli/engine_main.cpp
+  cli/command_table.cpp
+  cli/batch_cli.cpp
+  cli/cmd_run.cpp
+  cli/cmd_bless.cpp
+  cli/cmd_render.cpp)
+target_link_libraries(shadercheck-engine PRIVATE sc_run CLI11::CLI11)

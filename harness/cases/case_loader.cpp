@@ -1,0 +1,461 @@
+#include "cases/case_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "core/text_util.h"
+
+namespace fs = std::filesystem;
+
+namespace sc {
+namespace {
+
+// Collects diagnostics while walking one document; every check reports and goes on.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)), dir_(fs::path(file_).parent_path()) {}
+
+  Diagnostics diagnostics;
+
+  SourcePos pos(const YAML::Node& n) const {
+    YAML::Mark m = n.Mark();
+    if (m.line < 0) return {};
+    return {m.line + 1, m.column + 1};
+  }
+
+  void error(const YAML::Node& n, const std::string& key_path, const std::string& message,
+             const std::string& rule = "case-invalid") {
+    SourcePos p = pos(n);
+    diagnostics.push_back(make_error(file_, p.line, p.column, rule, key_path + ": " + message));
+  }
+
+  // Reports unknown keys (with a hint); returns false when `n` is not a map.
+  bool check_map(const YAML::Node& n, const std::string& key_path, const std::vector<std::string>& allowed) {
+    if (!n.IsMap()) {
+      error(n, key_path, "expected a mapping (key: value)", "case-type");
+      return false;
+    }
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string hint = closest_match(key, allowed);
+      std::string where = key_path.empty() ? key : key_path + "." + key;
+      error(it->first, where,
+            "unknown key '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
+            "case-unknown-key");
+    }
+    return true;
+  }
+
+  // Classifies a plain YAML scalar as a bool, an integer or a floating-point number.
+  bool scalar(const YAML::Node& n, double& value, UniformValue::Scalar& kind) const {
+    if (!n.IsScalar() || n.Tag() == "!") return false;  // "!" = quoted string
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") { value = 1; kind = UniformValue::Scalar::boolean; return true; }
+    if (s == "false" || s == "False" || s == "FALSE") { value = 0; kind = UniformValue::Scalar::boolean; return true; }
+    if (s == ".inf" || s == "+.inf" || s == ".Inf") { value = INFINITY; kind = UniformValue::Scalar::number; return true; }
+    if (s == "-.inf" || s == "-.Inf") { value = -INFINITY; kind = UniformValue::Scalar::number; return true; }
+    if (s == ".nan" || s == ".NaN") { value = NAN; kind = UniformValue::Scalar::number; return true; }
+    if (s.empty()) return false;
+    bool integer = s.find_first_not_of("+-0123456789") == std::string::npos;
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || s.find_first_of("nNiIxX") != std::string::npos) return false;
+    if (errno == ERANGE && std::isinf(v)) return false;
+    value = v;
+    kind = integer ? UniformValue::Scalar::integer : UniformValue::Scalar::number;
+    return true;
+  }
+
+  bool number(const YAML::Node& n, const std::string& key_path, double& out) {
+    double v;
+    UniformValue::Scalar k;
+    if (!scalar(n, v, k) || k == UniformValue::Scalar::boolean || !std::isfinite(v)) {
+      error(n, key_path, "expected a finite number, got " + describe(n), "case-type");
+      return false;
+    }
+    out = v;
+    return true;
+  }
+
+  bool numbers(const YAML::Node& n, const std::string& key_path, size_t count, double* out) {
+    if (!n.IsSequence() || n.size() != count) {
+      error(n, key_path, "expected a list of " + std::to_string(count) + " numbers, got " + describe(n),
+            "case-type");
+      return false;
+    }
+    bool ok = true;
+    for (size_t i = 0; i < count; ++i)
+      ok = number(n[i], key_path + "[" + std::to_string(i) + "]", out[i]) && ok;
+    return ok;
+  }
+
+  bool vec3(const YAML::Node& n, const std::string& key_path, Vec3& out) {
+    return numbers(n, key_path, 3, out.data());
+  }
+
+  std::string describe(const YAML::Node& n) const {
+    if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+    if (n.IsMap()) return "a mapping";
+    if (n.IsNull()) return "nothing";
+    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    return "an unsupported value";
+  }
+
+  std::string resolve(const std::string& p) const {
+    fs::path path(p);
+    if (path.is_relative()) path = dir_ / path;
+    return path.lexically_normal().string();
+  }
+
+  // A path to an existing regular file (shaders); reports missing ones at the value.
+  bool existing_file(const YAML::Node& n, const std::string& key_path, std::string& out) {
+    if (!n.IsScalar() || n.Scalar().empty()) {
+      error(n, key_path, "expected a file path, got " + describe(n), "case-type");
+      return false;
+    }
+    out = resolve(n.Scalar());
+    std::error_code ec;
+    if (!fs::is_regular_file(out, ec)) {
+      error(n, key_path, "file not found: " + out, "case-missing-file");
+      return false;
+    }
+    return true;
+  }
+
+  void shaders(const YAML::Node& n, const std::string& key_path, ShaderPaths& out) {
+    if (!check_map(n, key_path, {"vertex", "fragment"})) return;
+    for (const char* stage : {"vertex", "fragment"}) {
+      YAML::Node s = n[stage];
+      if (!s) {
+        error(n, key_path, std::string("missing required key '") + stage + "'", "case-missing-key");
+        continue;
+      }
+      std::string& dst = std::string(stage) == "vertex" ? out.vertex : out.fragment;
+      (std::string(stage) == "vertex" ? out.vertex_pos : out.fragment_pos) = pos(s);
+      existing_file(s, key_path + "." + stage, dst);
+    }
+  }
+
+  void transform(const YAML::Node& n, const std::string& key_path, Transform& out) {
+    if (!check_map(n, key_path, {"translate", "rotate", "scale"})) return;
+    if (n["translate"]) vec3(n["translate"], key_path + ".translate", out.translate);
+    if (YAML::Node r = n["rotate"]) {
+      if (check_map(r, key_path + ".rotate", {"axis", "degrees"})) {
+        if (r["axis"] && vec3(r["axis"], key_path + ".rotate.axis", out.axis)) {
+          if (out.axis[0] == 0 && out.axis[1] == 0 && out.axis[2] == 0)
+            error(r["axis"], key_path + ".rotate.axis", "the rotation axis must not be zero", "case-value");
+        }
+        if (r["degrees"]) number(r["degrees"], key_path + ".rotate.degrees", out.degrees);
+      }
+    }
+    if (YAML::Node s = n["scale"]) {
+      double k;
+      if (s.IsScalar()) {
+        if (number(s, key_path + ".scale", k)) out.scale = {k, k, k};
+      } else {
+        vec3(s, key_path + ".scale", out.scale);
+      }
+    }
+  }
+
+  void camera(const YAML::Node& n, const std::string& key_path, Camera& c) {
+    if (!check_map(n, key_path, {"position", "target", "up", "fov", "near", "far"})) return;
+    if (n["position"]) vec3(n["position"], key_path + ".position", c.position);
+    if (n["target"]) vec3(n["target"], key_path + ".target", c.target);
+    if (n["up"]) vec3(n["up"], key_path + ".up", c.up);
+    if (n["fov"] && number(n["fov"], key_path + ".fov", c.fov) && (c.fov <= 0 || c.fov >= 180))
+      error(n["fov"], key_path + ".fov", "must be between 0 and 180 degrees", "case-value");
+    if (n["near"]) number(n["near"], key_path + ".near", c.near_plane);
+    if (n["far"]) number(n["far"], key_path + ".far", c.far_plane);
+    if (c.near_plane <= 0 || c.far_plane <= c.near_plane)
+      error(n, key_path, "needs 0 < near < far", "case-value");
+    if (c.position == c.target) error(n, key_path, "position and target must differ", "case-value");
+  }
+
+  // uniforms: {name: value}. A mapping value nests struct members (material: {ambient: ...});
+  // a list of mappings is an array of structs (lights: [{...}, {...}]).
+  void uniforms(const YAML::Node& n, const std::string& key_path, const std::string& prefix,
+                std::vector<UniformValue>& out) {
+    if (!n.IsMap()) {
+      error(n, key_path, "expected a mapping of uniform names to values", "case-type");
+      return;
+    }
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      std::string name = prefix + it->first.Scalar();
+      std::string path = key_path + "." + it->first.Scalar();
+      const YAML::Node& v = it->second;
+      if (v.IsMap()) {
+        uniforms(v, path, name + ".", out);
+      } else if (v.IsSequence() && v.size() > 0 && v[0].IsMap()) {
+        for (size_t i = 0; i < v.size(); ++i) {
+          std::string idx = "[" + std::to_string(i) + "]";
+          uniforms(v[i], path + idx, name + idx + ".", out);
+        }
+      } else {
+        UniformValue u;
+        u.name = name;
+        u.key_path = path;
+        u.pos = pos(v);
+        if (uniform_value(v, path, u)) {
+          auto dup = std::find_if(out.begin(), out.end(), [&](const UniformValue& o) { return o.name == name; });
+          if (dup != out.end())
+            error(v, path, "uniform '" + name + "' is bound twice (first at line " +
+                               std::to_string(dup->pos.line) + ")", "case-duplicate");
+          else
+            out.push_back(std::move(u));
+        }
+      }
+    }
+  }
+
+  bool uniform_value(const YAML::Node& v, const std::string& path, UniformValue& u) {
+    double x;
+    UniformValue::Scalar k;
+    if (v.IsScalar()) {
+      if (!scalar(v, x, k)) {
+        error(v, path, "expected a number, bool or list, got " + describe(v), "case-type");
+        return false;
+      }
+      u.values.push_back(x);
+      u.kinds.push_back(k);
+      return true;
+    }
+    if (!v.IsSequence() || v.size() == 0) {
+      error(v, path, "expected a number, bool or list, got " + describe(v), "case-type");
+      return false;
+    }
+    u.outer = static_cast<int>(v.size());
+    bool ok = true;
+    for (size_t i = 0; i < v.size(); ++i) {
+      std::string ipath = path + "[" + std::to_string(i) + "]";
+      const YAML::Node& e = v[i];
+      if (e.IsSequence()) {
+        if (i == 0) u.inner = static_cast<int>(e.size());
+        if (u.inner == 0 || static_cast<int>(e.size()) != u.inner) {
+          error(e, ipath, "every inner list must have the same length (" + std::to_string(u.inner) + ")",
+                "case-type");
+          ok = false;
+          continue;
+        }
+        for (size_t j = 0; j < e.size(); ++j) {
+          if (!scalar(e[j], x, k)) {
+            error(e[j], ipath + "[" + std::to_string(j) + "]", "expected a number, got " + describe(e[j]),
+                  "case-type");
+            ok = false;
+            continue;
+          }
+          u.values.push_back(x);
+          u.kinds.push_back(k);
+        }
+      } else if (u.inner != 0 || !scalar(e, x, k)) {
+        error(e, ipath, "expected " + std::string(u.inner ? "a list" : "a number") + ", got " + describe(e),
+              "case-type");
+        ok = false;
+      } else {
+        u.values.push_back(x);
+        u.kinds.push_back(k);
+      }
+    }
+    return ok;
+  }
+
+  void object(const YAML::Node& n, const std::string& key_path, ObjectSpec& o, bool main) {
+    static const std::vector<std::string> keys = {"name", "shaders", "model", "uniforms"};
+    if (!main && !check_map(n, key_path, keys)) return;
+    if (!main && n["name"]) o.name = n["name"].Scalar();
+    if (YAML::Node s = n["shaders"])
+      shaders(s, key_path.empty() ? "shaders" : key_path + ".shaders", o.shaders);
+    else
+      error(n, key_path.empty() ? "shaders" : key_path, "missing required key 'shaders'", "case-missing-key");
+    if (YAML::Node m = n["model"]) transform(m, key_path.empty() ? "model" : key_path + ".model", o.model);
+    if (YAML::Node u = n["uniforms"]) {
+      if (!u.IsNull()) uniforms(u, key_path.empty() ? "uniforms" : key_path + ".uniforms", "", o.uniforms);
+    }
+  }
+
+  void tolerance(const YAML::Node& n, Tolerance& t) {
+    auto profiles = tolerance_profile_names();
+    auto profile = [&](const YAML::Node& p, const std::string& key_path) {
+      if (!p.IsScalar() || !tolerance_profile(p.Scalar(), t)) {
+        std::string hint = p.IsScalar() ? closest_match(p.Scalar(), profiles) : "";
+        error(p, key_path,
+              "unknown tolerance profile " + describe(p) + " (one of exact, strict, default, lenient" +
+                  (hint.empty() ? "" : "; did you mean '" + hint + "'?") + ")",
+              "case-value");
+      }
+    };
+    if (n.IsScalar()) {
+      profile(n, "tolerance");
+      return;
+    }
+    if (!check_map(n, "tolerance", {"profile", "threshold", "relative", "radius", "max_failing"})) return;
+    if (n["profile"]) profile(n["profile"], "tolerance.profile");
+    double x;
+    if (n["threshold"] && number(n["threshold"], "tolerance.threshold", x)) {
+      if (x < 0) error(n["threshold"], "tolerance.threshold", "must not be negative", "case-value");
+      t.threshold = x;
+    }
+    if (n["relative"] && number(n["relative"], "tolerance.relative", x)) t.relative = x;
+    if (n["radius"] && number(n["radius"], "tolerance.radius", x)) {
+      if (x < 0 || x > 3 || x != std::floor(x))
+        error(n["radius"], "tolerance.radius", "must be 0, 1, 2 or 3", "case-value");
+      t.radius = static_cast<int>(x);
+    }
+    if (n["max_failing"] && number(n["max_failing"], "tolerance.max_failing", x)) {
+      if (x < 0 || x != std::floor(x))
+        error(n["max_failing"], "tolerance.max_failing", "must be a whole number >= 0", "case-value");
+      t.max_failing = static_cast<long>(x);
+    }
+    if (!n["profile"] || n.size() > 1) t.profile = "custom";
+  }
+
+  void document(const YAML::Node& root, CaseSpec& c) {
+    if (!check_map(root, "", case_top_level_keys())) return;
+    c.name = fs::path(file_).stem().string();
+    if (YAML::Node n = root["name"]) {
+      if (!n.IsScalar() || n.Scalar().empty()) error(n, "name", "expected a non-empty string", "case-type");
+      else c.name = n.Scalar();
+    }
+    if (YAML::Node n = root["description"]) c.description = n.IsScalar() ? n.Scalar() : "";
+    if (YAML::Node n = root["size"]) {
+      double wh[2];
+      if (numbers(n, "size", 2, wh)) {
+        if (wh[0] < 1 || wh[1] < 1 || wh[0] > 4096 || wh[1] > 4096 || wh[0] != std::floor(wh[0]) ||
+            wh[1] != std::floor(wh[1]))
+          error(n, "size", "width and height must be whole numbers from 1 to 4096", "case-value");
+        else {
+          c.width = static_cast<int>(wh[0]);
+          c.height = static_cast<int>(wh[1]);
+        }
+      }
+    }
+    if (YAML::Node n = root["camera"]) camera(n, "camera", c.camera);
+    ObjectSpec main_object;
+    main_object.name = "main";
+    object(root, "", main_object, true);
+    c.objects.push_back(std::move(main_object));
+    if (YAML::Node n = root["objects"]) {
+      if (!n.IsSequence()) {
+        error(n, "objects", "expected a list of objects", "case-type");
+      } else {
+        for (size_t i = 0; i < n.size(); ++i) {
+          ObjectSpec o;
+          o.name = "object" + std::to_string(i + 1);
+          object(n[i], "objects[" + std::to_string(i) + "]", o, false);
+          c.objects.push_back(std::move(o));
+        }
+      }
+    }
+    if (YAML::Node n = root["clear"]) {
+      if (n.IsSequence() && n.size() == 3) {
+        numbers(n, "clear", 3, c.clear.data());
+        c.clear[3] = 1;
+      } else {
+        numbers(n, "clear", 4, c.clear.data());
+      }
+    }
+    if (YAML::Node n = root["golden"]) {
+      c.golden_pos = pos(n);
+      if (!n.IsScalar() || n.Scalar().empty()) {
+        error(n, "golden", "expected a file path, got " + describe(n), "case-type");
+      } else {
+        c.golden = resolve(n.Scalar());
+        std::string ext = fs::path(c.golden).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+        if (ext != ".png" && ext != ".exr")
+          error(n, "golden", "a golden must be a .png or .exr file, got '" + ext + "'", "case-value");
+      }
+    }
+    if (YAML::Node n = root["tolerance"]) tolerance(n, c.tolerance);
+  }
+
+ private:
+  std::string file_;
+  fs::path dir_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& case_top_level_keys() {
+  static const std::vector<std::string> keys = {"name",    "description", "shaders", "size",   "camera",
+                                                "model",   "uniforms",    "objects", "clear",  "golden",
+                                                "tolerance"};
+  return keys;
+}
+
+CaseLoad load_case_text(const std::string& text, const std::string& path) {
+  CaseLoad result;
+  Reader reader(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    result.diagnostics.push_back(make_error(path, e.mark.line + 1, e.mark.column + 1, "case-yaml",
+                                            "invalid YAML: " + e.msg));
+    return result;
+  } catch (const YAML::Exception& e) {
+    result.diagnostics.push_back(make_error(path, 0, 0, "case-yaml", std::string("invalid YAML: ") + e.what()));
+    return result;
+  }
+  if (!root || root.IsNull()) {
+    result.diagnostics.push_back(make_error(path, 1, 1, "case-yaml", "the case file is empty"));
+    return result;
+  }
+  CaseSpec spec;
+  spec.file = path;
+  try {
+    reader.document(root, spec);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp throws on some malformed nodes (e.g. a key that is itself a list).
+    reader.diagnostics.push_back(make_error(path, e.mark.line + 1, e.mark.column + 1, "case-yaml",
+                                            std::string("invalid case file: ") + e.msg));
+  }
+  result.diagnostics = std::move(reader.diagnostics);
+  if (!has_errors(result.diagnostics)) result.spec = std::move(spec);
+  return result;
+}
+
+CaseLoad load_case_file(const std::string& path) {
+  std::string text, why;
+  if (!read_text_file(path, text, &why)) {
+    CaseLoad r;
+    r.diagnostics.push_back(make_error(path, 0, 0, "case-missing-file", "cannot read case file: " + why));
+    return r;
+  }
+  return load_case_text(text, path);
+}
+
+std::vector<std::string> find_case_files(const std::vector<std::string>& paths, Diagnostics& diagnostics) {
+  std::vector<std::string> files;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> found;
+      for (fs::recursive_directory_iterator it(p, fs::directory_options::skip_permission_denied, ec), end;
+           !ec && it != end; it.increment(ec)) {
+        if (!it->is_regular_file(ec)) continue;
+        std::string ext = it->path().extension().string();
+        if (ext == ".yaml" || ext == ".yml") found.push_back(it->path().lexically_normal().string());
+      }
+      std::sort(found.begin(), found.end());
+      if (found.empty())
+        diagnostics.push_back(make_warning(p, 0, 0, "no-cases", "no *.yaml case files in this folder"));
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::exists(p, ec)) {
+      files.push_back(p);
+    } else {
+      diagnostics.push_back(make_error(p, 0, 0, "case-missing-file", "no such file or folder"));
+    }
+  }
+  return files;
+}
+
+}  // namespace sc

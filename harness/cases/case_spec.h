@@ -1,0 +1,76 @@
+// A test case as plain data: what the YAML case file said, with paths resolved
+// relative to the case file and every value's position kept for error messages.
+// Nothing here depends on yaml-cpp, GL or OpenImageIO.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/tolerance.h"
+
+namespace sc {
+
+using Vec3 = std::array<double, 3>;
+
+struct SourcePos {
+  int line = 0;    // 1-based in the case file; 0 = unknown
+  int column = 0;  // 1-based
+};
+
+// One uniform value as written in YAML, before it is matched against a program.
+struct UniformValue {
+  enum class Scalar { boolean, integer, number };
+  std::string name;             // GLSL name: "objectColor", "material.ambient", "lights[1].position"
+  std::vector<double> values;   // flattened; matrices column by column
+  std::vector<Scalar> kinds;    // one per value: what the YAML token looked like
+  int outer = 0;                // 0 = scalar; list length otherwise (columns for a matrix)
+  int inner = 0;                // 0 = flat list; inner list length (rows) for a list of lists
+  SourcePos pos;                // of the value
+  std::string key_path;         // "uniforms.material.ambient", "objects[0].uniforms.model"
+};
+
+struct Transform {
+  Vec3 translate{0, 0, 0};
+  Vec3 axis{0, 1, 0};
+  double degrees = 0;
+  Vec3 scale{1, 1, 1};
+};
+
+struct Camera {
+  Vec3 position{0, 0, 3};
+  Vec3 target{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  double fov = 45;   // vertical, degrees
+  double near_plane = 0.1;
+  double far_plane = 100;
+};
+
+struct ShaderPaths {
+  std::string vertex;     // resolved path
+  std::string fragment;
+  SourcePos vertex_pos, fragment_pos;
+};
+
+// One draw of the cube. objects[0] of a case is its main object (top-level
+// shaders/model/uniforms); the others come from `objects:`.
+struct ObjectSpec {
+  std::string name;
+  ShaderPaths shaders;
+  Transform model;
+  std::vector<UniformValue> uniforms;
+};
+
+struct CaseSpec {
+  std::string file;         // the case file, as found
+  std::string name;
+  std::string description;  // what the case is there to catch
+  int width = 256, height = 256;
+  Camera camera;
+  std::vector<ObjectSpec> objects;
+  std::array<double, 4> clear{0, 0, 0, 1};
+  std::string golden;       // resolved path; may not exist yet (bless writes it)
+  SourcePos golden_pos;
+  Tolerance tolerance;
+};
+
+}  // namespace sc

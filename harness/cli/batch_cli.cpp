@@ -1,0 +1,83 @@
+#include "cli/batch_cli.h"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <thread>
+
+#include "core/exit_status.h"
+#include "core/text_util.h"
+#include "report/console.h"
+#include "report/junit.h"
+#include "report/result_json.h"
+
+namespace sc {
+
+void add_batch_options(CLI::App& app, BatchCli& cli) {
+  BatchOptions& o = cli.options;
+  o.paths = {};
+  unsigned cores = std::thread::hardware_concurrency();
+  o.pool.jobs = cores ? static_cast<int>(cores) : 1;
+  app.add_option("paths", o.paths, "case files or folders (searched recursively for *.yaml)")->required();
+  app.add_option("-j,--jobs", o.pool.jobs, "worker processes (default: number of cores)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--timeout", o.pool.timeout_s, "time limit per case in seconds (default 10)")
+      ->check(CLI::Range(0.05, 86400.0));
+  app.add_option("--vertex", o.vertex_override, "use this vertex shader for every case's main object");
+  app.add_option("--fragment", o.fragment_override, "use this fragment shader for every case's main object");
+  app.add_option("--json", cli.json_path, "write a JSON report to FILE");
+  app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE");
+  app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
+}
+
+bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    status = app.exit(e);
+    return true;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "shadercheck " << app.get_name() << ": error: " << e.what() << "\n"
+              << "run 'shadercheck " << app.get_name() << " --help' for usage\n";
+    status = to_int(ExitStatus::usage);
+    return true;
+  }
+  return false;
+}
+
+int run_batch_cli(BatchCli& cli, const char* command) {
+  BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
+    if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total);
+    std::cout.flush();
+  });
+  for (const auto& d : batch.problems) std::cerr << format(d) << "\n";
+  if (has_errors(batch.problems)) return to_int(ExitStatus::usage);
+
+  Summary summary = summarize(batch.results, batch.wall_ms);
+  print_summary(std::cout, batch.results, summary);
+  bool report_failed = false;
+  std::string why;
+  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, run_report_json(batch.results, summary), &why)) {
+    std::cerr << cli.json_path << ": error: cannot write the JSON report: " << why << "\n";
+    report_failed = true;
+  }
+  if (!cli.junit_path.empty() &&
+      !write_file_atomic(cli.junit_path, run_report_junit(batch.results, summary, command), &why)) {
+    std::cerr << cli.junit_path << ": error: cannot write the JUnit report: " << why << "\n";
+    report_failed = true;
+  }
+  if (batch.results.empty()) {
+    std::cerr << "shadercheck " << command << ": error: no cases found\n";
+    return to_int(ExitStatus::usage);
+  }
+  if (report_failed) return to_int(ExitStatus::usage);
+  bool any_error = false, any_fail = false;
+  for (const auto& r : batch.results) {
+    if (r.verdict == Verdict::error) any_error = true;
+    else if (r.verdict != Verdict::pass) any_fail = true;
+  }
+  if (any_error) return to_int(ExitStatus::usage);
+  return to_int(any_fail ? ExitStatus::failed : ExitStatus::ok);
+}
+
+}  // namespace sc

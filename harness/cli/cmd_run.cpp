@@ -1,0 +1,22 @@
+#include "cli/batch_cli.h"
+#include "cli/commands.h"
+
+namespace sc {
+
+int cmd_run(int argc, char** argv) {
+  CLI::App app{"Render every case and compare it with its golden image. Never writes goldens.", "run"};
+  BatchCli cli;
+  add_batch_options(app, cli);
+  app.add_option("--out", cli.options.run.out_dir,
+                 "write each render (NAME.png/.exr) and, for cases that fail, an amplified difference "
+                 "image (NAME.diff.png) into DIR");
+  app.footer(
+      "Exit status: 0 every case passed; 1 some case did not pass (fail, nonfinite, compile_error,\n"
+      "link_error, timeout, crash); 2 usage error, invalid case file or set-up error (verdict error).");
+  int status = 0;
+  if (parse_or_exit(app, argc, argv, status)) return status;
+  cli.options.run.mode = RunMode::check;
+  return run_batch_cli(cli, "run");
+}
+
+}  // namespace sc

@@ -1,0 +1,40 @@
+// Diagnostics are values: every layer reports problems as Diagnostic objects and
+// only the CLI decides where they are printed. One format everywhere:
+//   path:line:col: severity: message [rule-id]
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sc {
+
+enum class Severity { note, warning, error };
+
+const char* severity_name(Severity s);
+// Parses "note" / "warning" / "error"; returns false on anything else.
+bool parse_severity(const std::string& text, Severity& out);
+
+struct Diagnostic {
+  std::string file;    // path as the user gave it (may be empty for tool-level problems)
+  int line = 0;        // 1-based; 0 = unknown
+  int column = 0;      // 1-based; 0 = unknown
+  Severity severity = Severity::error;
+  std::string rule;    // stable kebab-case id, e.g. "case-unknown-key", "compile"
+  std::string message;
+};
+
+// "path:line:col: severity: message [rule]"; unknown parts are left out
+// ("path:line: ...", "path: ..."), never printed as 0.
+std::string format(const Diagnostic& d);
+
+// The source line the diagnostic points at followed by a caret line, or "" when
+// the line cannot be shown. `source` is the whole text of d.file.
+std::string caret_excerpt(const Diagnostic& d, const std::string& source);
+
+using Diagnostics = std::vector<Diagnostic>;
+
+bool has_errors(const Diagnostics& ds);
+
+Diagnostic make_error(std::string file, int line, int column, std::string rule, std::string message);
+Diagnostic make_warning(std::string file, int line, int column, std::string rule, std::string message);
+
+}  // namespace sc

@@ -1,0 +1,23 @@
+// Small string helpers shared by the layers (no dependencies).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sc {
+
+// Levenshtein distance, used for "did you mean" hints.
+size_t edit_distance(const std::string& a, const std::string& b);
+
+// The candidate closest to `word` if it is close enough to be a plausible typo, else "".
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+// Reads a whole file; returns false (and leaves `out` empty) when it cannot.
+bool read_text_file(const std::string& path, std::string& out, std::string* error = nullptr);
+
+// Writes `data` to `path` through a temporary file and rename, so a reader never
+// sees half a file.
+bool write_file_atomic(const std::string& path, const std::string& data, std::string* error = nullptr);
+
+std::string trim(const std::string& s);  // trims surrounding white space
+
+}  // namespace sc

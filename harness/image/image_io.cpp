@@ -1,0 +1,117 @@
+#include "image/image_io.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace sc {
+
+
+ImageFormat image_format_of(const std::string& path) {
+  auto dot = path.rfind('.');
+  if (dot == std::string::npos) return ImageFormat::unknown;
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext == "png") return ImageFormat::png;
+  if (ext == "exr") return ImageFormat::exr;
+  return ImageFormat::unknown;
+}
+
+bool read_image(const std::string& path, Image& out, std::string& error) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    error = "cannot read image " + path + ": " + OIIO::geterror();
+    return false;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > 4) {
+    error = "unsupported image " + path + " (" + std::to_string(spec.nchannels) + " channels)";
+    return false;
+  }
+  Image img(spec.width, spec.height, spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+    error = "cannot decode image " + path + ": " + in->geterror();
+    return false;
+  }
+  out = std::move(img);
+  return true;
+}
+
+Image quantize_8bit(const Image& img) {
+  Image q = img;
+  for (float& v : q.pixels) {
+    float c = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
+    v = std::round(c * 255.0f) / 255.0f;
+  }
+  return q;
+}
+
+bool write_image(const std::string& path, const Image& img, std::string& error) {
+  ImageFormat fmt = image_format_of(path);
+  if (fmt == ImageFormat::unknown) {
+    error = "cannot write " + path + ": use a .png or .exr file name";
+    return false;
+  }
+  // The temporary keeps the real extension: OIIO picks the format from it.
+  std::string tmp = path + ".tmp" + std::to_string(::getpid()) + (fmt == ImageFormat::png ? ".png" : ".exr");
+  OIIO::ImageSpec spec(img.width, img.height, img.channels,
+                       fmt == ImageFormat::png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  if (fmt == ImageFormat::exr) {
+    spec.attribute("compression", "zip");
+    // Without an explicit value OIIO stamps the current time into the file.
+    spec.attribute("DateTime", "1970:01:01 00:00:00");
+  }
+  auto out = OIIO::ImageOutput::create(tmp);
+  if (!out || !out->open(tmp, spec)) {
+    error = "cannot write " + path + ": " + (out ? out->geterror() : OIIO::geterror());
+    return false;
+  }
+  bool ok;
+  if (fmt == ImageFormat::png) {
+    std::vector<unsigned char> bytes(img.pixels.size());
+    for (size_t i = 0; i < bytes.size(); ++i) {
+      float v = img.pixels[i];
+      float c = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
+      bytes[i] = static_cast<unsigned char>(std::lround(c * 255.0f));
+    }
+    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  } else {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  }
+  ok = out->close() && ok;
+  if (!ok) {
+    error = "cannot write " + path + ": " + out->geterror();
+    std::remove(tmp.c_str());
+    return false;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = "cannot write " + path;
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+Image amplified_difference(const Image& a, const Image& b, float gain) {
+  OIIO::ImageSpec spec(a.width, a.height, a.channels, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf A(spec, const_cast<float*>(a.pixels.data()));
+  OIIO::ImageBuf B(spec, const_cast<float*>(b.pixels.data()));
+  OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
+  diff = OIIO::ImageBufAlgo::mul(diff, gain);
+  diff = OIIO::ImageBufAlgo::clamp(diff, 0.0f, 1.0f);
+  Image out(a.width, a.height, a.channels);
+  diff.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out.pixels.data());
+  if (out.channels == 4)
+    for (size_t i = 3; i < out.pixels.size(); i += 4) out.pixels[i] = 1.0f;
+  // NaN in either input: show it at full brightness rather than as black.
+  for (size_t i = 0; i < out.pixels.size(); ++i)
+    if (std::isnan(out.pixels[i])) out.pixels[i] = 1.0f;
+  return out;
+}
+
+}  // namespace sc

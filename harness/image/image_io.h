@@ -1,0 +1,30 @@
+// Reading and writing PNG and EXR files (OpenImageIO). The rule for goldens:
+//  - a PNG holds the render clamped to [0,1] and quantised to 8 bits, no colour
+//    transform (OIIO tags PNGs as sRGB but converts nothing; neither do we);
+//  - an EXR holds the float render as it is, NaN and Inf included, 32-bit float,
+//    with no time stamp, so the same render always gives the same bytes.
+#pragma once
+#include <string>
+
+#include "core/image.h"
+
+namespace sc {
+
+enum class ImageFormat { png, exr, unknown };
+ImageFormat image_format_of(const std::string& path);
+
+// Reads any image OIIO can read into float RGBA (or the file's channel count).
+// 8-bit files come back as value / 255.
+bool read_image(const std::string& path, Image& out, std::string& error);
+
+// Writes `img` as PNG (quantised) or EXR (float) by the file's extension,
+// through a temporary file and rename.
+bool write_image(const std::string& path, const Image& img, std::string& error);
+
+// The render as a PNG golden stores it: clamp to [0,1], round to 8 bits; NaN -> 0.
+Image quantize_8bit(const Image& img);
+
+// |a - b| * gain, clamped to [0,1], alpha 1: what reviewers look at on a failure.
+Image amplified_difference(const Image& a, const Image& b, float gain);
+
+}  // namespace sc

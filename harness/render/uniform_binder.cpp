@@ -1,0 +1,185 @@
+#include "render/uniform_binder.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <set>
+
+#include "core/text_util.h"
+
+namespace sc {
+namespace {
+
+std::string shape_of(const UniformValue& v) {
+  auto kind_word = [&]() -> std::string {
+    bool all_bool = std::all_of(v.kinds.begin(), v.kinds.end(),
+                                [](UniformValue::Scalar k) { return k == UniformValue::Scalar::boolean; });
+    return all_bool ? "bool" : "number";
+  };
+  if (v.outer == 0) return "a single " + kind_word();
+  if (v.inner == 0) return "a list of " + std::to_string(v.outer) + " " + kind_word() + "s";
+  return "a list of " + std::to_string(v.outer) + " lists of " + std::to_string(v.inner);
+}
+
+// What a value of `type` looks like in YAML, for error messages.
+std::string expected_shape(const GlslType& t, int count) {
+  std::string one;
+  if (t.is_matrix())
+    one = "a list of " + std::to_string(t.columns) + " columns of " + std::to_string(t.components) + " numbers";
+  else if (t.components == 1)
+    one = t.base == GlslBase::bool_ ? "true/false" : "a single number";
+  else
+    one = "a list of " + std::to_string(t.components) + (t.base == GlslBase::bool_ ? " bools" : " numbers");
+  if (count <= 1) return one;
+  return "a list of " + std::to_string(count) + " elements, each " + one;
+}
+
+std::string kind_error(const UniformValue& v, const GlslType& t) {
+  for (size_t i = 0; i < v.values.size(); ++i) {
+    double x = v.values[i];
+    UniformValue::Scalar k = v.kinds[i];
+    switch (t.base) {
+      case GlslBase::float_:
+        if (k == UniformValue::Scalar::boolean) return "true/false where " + t.name + " needs numbers";
+        break;
+      case GlslBase::int_:
+        if (k != UniformValue::Scalar::integer) return "'" + std::to_string(x) + "' is not an integer (" + t.name + ")";
+        if (x < INT_MIN || x > INT_MAX) return "value out of range for " + t.name;
+        break;
+      case GlslBase::uint_:
+        if (k != UniformValue::Scalar::integer || x < 0)
+          return "a " + t.name + " needs whole numbers >= 0";
+        if (x > UINT_MAX) return "value out of range for " + t.name;
+        break;
+      case GlslBase::bool_:
+        if (k == UniformValue::Scalar::number || (k == UniformValue::Scalar::integer && x != 0 && x != 1))
+          return t.name + " needs true/false (or 0/1)";
+        break;
+      case GlslBase::other:
+        return "uniforms of type " + t.name + " cannot be set from a case file";
+    }
+  }
+  return "";
+}
+
+bool shape_fits(const UniformValue& v, const GlslType& t, int count) {
+  if (count <= 1) {
+    if (t.is_matrix()) return v.outer == t.columns && v.inner == t.components;
+    if (t.components == 1) return v.outer == 0;
+    return v.outer == t.components && v.inner == 0;
+  }
+  // A whole array.
+  if (t.is_matrix()) return false;  // arrays of matrices: bind elements one by one
+  if (t.components == 1) return v.outer == count && v.inner == 0;
+  return v.outer == count && v.inner == t.components;
+}
+
+// GL names arrays "w[0]" with a size; split that into the base name.
+std::string array_base(const ActiveUniform& a) {
+  const std::string suffix = "[0]";
+  if (a.name.size() > suffix.size() && a.name.compare(a.name.size() - 3, 3, suffix) == 0)
+    return a.name.substr(0, a.name.size() - 3);
+  return a.name;
+}
+
+UniformSetting zeros(const std::string& name, const GlslType& t, int count) {
+  UniformSetting s{name, t, count, std::vector<double>(static_cast<size_t>(count) * t.scalar_count(), 0.0)};
+  return s;
+}
+
+}  // namespace
+
+std::string value_fit_error(const UniformValue& value, const GlslType& type, int array_size) {
+  if (type.base == GlslBase::other) return "uniforms of type " + type.name + " cannot be set from a case file";
+  bool whole = array_size > 1 && shape_fits(value, type, array_size);
+  if (!whole && !shape_fits(value, type, 1)) {
+    std::string want = expected_shape(type, 1);
+    if (array_size > 1) want += " (or " + expected_shape(type, array_size) + " for the whole array)";
+    std::string hint;
+    if (type.is_matrix() && value.inner == 0 && value.outer == type.scalar_count())
+      hint = "; write a matrix as a list of its columns";
+    return "the program declares " + type.name + (array_size > 1 ? "[" + std::to_string(array_size) + "]" : "") +
+           ", which needs " + want + ", but the case gives " + shape_of(value) + hint;
+  }
+  return kind_error(value, type);
+}
+
+Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
+                      const BuiltinUniforms& builtins, const std::string& case_file,
+                      const std::string& program_label) {
+  Binding out;
+  std::vector<bool> used(values.size(), false);
+  std::vector<std::string> active_names;
+
+  for (const ActiveUniform& a : active) {
+    std::string base = array_base(a);
+    active_names.push_back(a.array_size > 1 ? base : a.name);
+    UniformSetting setting = zeros(a.name, a.type, a.array_size);
+    bool bound = false;
+    for (size_t i = 0; i < values.size(); ++i) {
+      const UniformValue& v = values[i];
+      int element = -1;  // -1: the whole uniform (or whole array)
+      if (v.name == a.name || v.name == base) {
+        element = -1;
+      } else if (a.array_size > 1 && v.name.compare(0, base.size() + 1, base + "[") == 0 && v.name.back() == ']') {
+        std::string idx = v.name.substr(base.size() + 1, v.name.size() - base.size() - 2);
+        if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) continue;
+        element = std::stoi(idx);
+        if (element >= a.array_size) {
+          used[i] = true;
+          out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, "uniform-type",
+                                               v.key_path + ": index " + idx + " is out of range: '" + base +
+                                                   "' has " + std::to_string(a.array_size) + " elements"));
+          continue;
+        }
+      } else {
+        continue;
+      }
+      used[i] = true;
+      std::string why = value_fit_error(v, a.type, element < 0 ? a.array_size : 1);
+      if (!why.empty()) {
+        out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, "uniform-type",
+                                             v.key_path + ": " + why));
+        continue;
+      }
+      size_t per = static_cast<size_t>(a.type.scalar_count());
+      size_t offset = element < 0 ? 0 : element * per;
+      std::copy(v.values.begin(), v.values.end(), setting.values.begin() + offset);
+      bound = true;
+    }
+    if (!bound) {
+      const std::array<double, 16>* m = nullptr;
+      if (a.name == "model") m = &builtins.model;
+      if (a.name == "view") m = &builtins.view;
+      if (a.name == "projection") m = &builtins.projection;
+      if (m && a.type.name == "mat4" && a.array_size == 1) {
+        setting.values.assign(m->begin(), m->end());
+        bound = true;
+      } else if (a.name == "viewPos" && a.type.name == "vec3" && a.array_size == 1) {
+        setting.values.assign(builtins.view_pos.begin(), builtins.view_pos.end());
+        bound = true;
+      }
+    }
+    if (!bound && a.type.base != GlslBase::other) {
+      out.diagnostics.push_back(make_warning(
+          case_file, 0, 0, "unbound-uniform",
+          "'" + (a.array_size > 1 ? base : a.name) + "' (" + a.type.name +
+              ") is used by " + program_label + " but the case does not bind it; it stays 0"));
+    }
+    if (a.type.base != GlslBase::other) out.settings.push_back(std::move(setting));
+  }
+
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (used[i]) continue;
+    const UniformValue& v = values[i];
+    std::string hint = closest_match(v.name, active_names);
+    out.diagnostics.push_back(make_warning(
+        case_file, v.pos.line, v.pos.column, "unused-binding",
+        v.key_path + ": '" + v.name + "' is not an active uniform of " + program_label +
+            " (misspelt, or removed by the compiler because the result does not depend on it)" +
+            (hint.empty() ? "" : "; did you mean '" + hint + "'?")));
+  }
+  return out;
+}
+
+}  // namespace sc

@@ -1,0 +1,14 @@
+// The console report: a line per case as it finishes ("PASS: name (3 of 12)"),
+// then the problems grouped at the end and aligned totals, like LLVM lit.
+#pragma once
+#include <ostream>
+#include <vector>
+
+#include "report/case_result.h"
+
+namespace sc {
+
+void print_case_line(std::ostream& os, const CaseResult& r, int index, int total);
+void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s);
+
+}  // namespace sc

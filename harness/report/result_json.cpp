@@ -1,0 +1,119 @@
+#include "report/result_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace sc {
+namespace {
+
+using json = nlohmann::json;
+
+// JSON has no NaN or infinity: such values are written as null.
+json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+double get_num(const json& j, double if_null) { return j.is_null() ? if_null : j.get<double>(); }
+
+json diag_json(const Diagnostic& d) {
+  return {{"file", d.file}, {"line", d.line}, {"column", d.column}, {"severity", severity_name(d.severity)},
+          {"rule", d.rule}, {"message", d.message}};
+}
+
+json to_json(const CaseResult& r) {
+  json j;
+  j["name"] = r.name;
+  j["file"] = r.file;
+  j["verdict"] = verdict_name(r.verdict);
+  j["message"] = r.message;
+  if (r.metrics.present) {
+    const CaseMetrics& m = r.metrics;
+    j["metrics"] = {{"max_error", {{"value", num(m.max_error)}, {"x", m.max_x}, {"y", m.max_y},
+                                   {"channel", m.max_channel}}},
+                    {"failing_pixels", m.failing_pixels},
+                    {"allowed_failing_pixels", m.allowed_failing},
+                    {"differing_pixels", m.differing_pixels},
+                    {"rmse", num(m.rmse)},
+                    // JSON has no infinity: identical images have PSNR null.
+                    {"psnr", m.psnr < 0 ? json(nullptr) : json(m.psnr)},
+                    {"nonfinite_pixels", m.nonfinite_pixels}};
+  } else {
+    j["metrics"] = nullptr;
+  }
+  j["time_ms"] = r.time_ms;
+  const CasePhases& p = r.phases;
+  j["phases_ms"] = {{"load", p.load},         {"build", p.build},     {"draw", p.draw},
+                    {"readback", p.readback}, {"golden", p.golden},   {"compare", p.compare},
+                    {"write", p.write}};
+  j["diagnostics"] = json::array();
+  for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diag_json(d));
+  j["written"] = r.written;
+  j["renderer"] = r.renderer;
+  return j;
+}
+
+}  // namespace
+
+std::string case_result_to_json(const CaseResult& r) { return to_json(r).dump(); }
+
+bool case_result_from_json(const std::string& text, CaseResult& out, std::string& error) {
+  try {
+    json j = json::parse(text);
+    CaseResult r;
+    r.name = j.at("name");
+    r.file = j.at("file");
+    if (!parse_verdict(j.at("verdict"), r.verdict)) {
+      error = "unknown verdict";
+      return false;
+    }
+    r.message = j.at("message");
+    if (!j.at("metrics").is_null()) {
+      const json& m = j["metrics"];
+      r.metrics.present = true;
+      r.metrics.max_error = get_num(m["max_error"]["value"], INFINITY);
+      r.metrics.max_x = m["max_error"]["x"];
+      r.metrics.max_y = m["max_error"]["y"];
+      r.metrics.max_channel = m["max_error"]["channel"];
+      r.metrics.failing_pixels = m["failing_pixels"];
+      r.metrics.allowed_failing = m["allowed_failing_pixels"];
+      r.metrics.differing_pixels = m["differing_pixels"];
+      r.metrics.rmse = get_num(m["rmse"], INFINITY);
+      r.metrics.psnr = m["psnr"].is_null() ? -1.0 : m["psnr"].get<double>();
+      r.metrics.nonfinite_pixels = m["nonfinite_pixels"];
+    }
+    r.time_ms = j.at("time_ms");
+    const json& p = j.at("phases_ms");
+    r.phases = {p["load"], p["build"], p["draw"], p["readback"], p["golden"], p["compare"], p["write"]};
+    for (const json& d : j.at("diagnostics")) {
+      Diagnostic x;
+      x.file = d["file"];
+      x.line = d["line"];
+      x.column = d["column"];
+      parse_severity(d["severity"], x.severity);
+      x.rule = d["rule"];
+      x.message = d["message"];
+      r.diagnostics.push_back(std::move(x));
+    }
+    r.written = j.at("written").get<std::vector<std::string>>();
+    r.renderer = j.at("renderer");
+    out = std::move(r);
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+std::string run_report_json(const std::vector<CaseResult>& results, const Summary& s) {
+  json j;
+  j["cases"] = json::array();
+  for (const auto& r : results) j["cases"].push_back(to_json(r));
+  json counts;
+  for (int i = 0; i < 8; ++i) counts[verdict_name(static_cast<Verdict>(i))] = s.counts[i];
+  j["summary"] = {{"total", s.total},
+                  {"passed", s.counts[static_cast<int>(Verdict::pass)]},
+                  {"failed", s.total - s.counts[static_cast<int>(Verdict::pass)]},
+                  {"verdicts", counts},
+                  {"time_ms", s.time_ms}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace sc

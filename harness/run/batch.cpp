@@ -1,0 +1,108 @@
+#include "run/batch.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "cases/case_loader.h"
+
+namespace fs = std::filesystem;
+
+namespace sc {
+
+std::vector<CaseSpec> load_cases(const std::vector<std::string>& paths, std::vector<CaseResult>& failed,
+                                 Diagnostics& problems, std::vector<size_t>* order) {
+  std::vector<CaseSpec> specs;
+  std::vector<size_t> spec_pos, failed_pos;
+  std::vector<std::string> files = find_case_files(paths, problems);
+  for (size_t k = 0; k < files.size(); ++k) {
+    const std::string& file = files[k];
+    CaseLoad load = load_case_file(file);
+    if (load.spec) {
+      specs.push_back(std::move(*load.spec));
+      spec_pos.push_back(k);
+      continue;
+    }
+    failed_pos.push_back(k);
+    CaseResult r;
+    r.name = fs::path(file).stem().string();
+    r.file = file;
+    r.verdict = Verdict::error;
+    r.message = "invalid case file";
+    r.diagnostics = std::move(load.diagnostics);
+    failed.push_back(std::move(r));
+  }
+  if (order) {
+    *order = spec_pos;
+    order->insert(order->end(), failed_pos.begin(), failed_pos.end());
+  }
+  return specs;
+}
+
+BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
+  auto t0 = std::chrono::steady_clock::now();
+  BatchResult out;
+  std::vector<CaseResult> failed;
+  std::vector<size_t> order;
+  std::vector<CaseSpec> specs = load_cases(options.paths, failed, out.problems, &order);
+
+  for (const std::string* p : {&options.vertex_override, &options.fragment_override}) {
+    std::error_code ec;
+    if (!p->empty() && !fs::is_regular_file(*p, ec))
+      out.problems.push_back(make_error(*p, 0, 0, "usage", "shader file not found"));
+  }
+  if (has_errors(out.problems)) return out;
+  for (CaseSpec& s : specs) {
+    if (!options.vertex_override.empty()) s.objects[0].shaders.vertex = options.vertex_override;
+    if (!options.fragment_override.empty()) s.objects[0].shaders.fragment = options.fragment_override;
+  }
+
+  const int total = static_cast<int>(specs.size() + failed.size());
+  int finished = 0;
+  for (const CaseResult& r : failed) on_done(r, ++finished, total);
+
+  // Each worker builds its renderer on its first job, after the fork: GL drivers
+  // start threads, and threads do not survive fork.
+  struct WorkerState {
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<CaseRunner> runner;
+    std::string error;
+  };
+  auto state = std::make_shared<WorkerState>();
+  JobFn job = [&, state](size_t i) -> CaseResult {
+    if (!state->runner && state->error.empty()) {
+      state->renderer = make_osmesa_renderer(state->error);
+      if (state->renderer) state->runner = std::make_unique<CaseRunner>(*state->renderer, options.run);
+    }
+    if (!state->runner) {
+      CaseResult r;
+      r.name = specs[i].name;
+      r.file = specs[i].file;
+      r.verdict = Verdict::error;
+      r.message = "cannot render: " + state->error;
+      return r;
+    }
+    return state->runner->run(specs[i]);
+  };
+  SkeletonFn skeleton = [&](size_t i) {
+    CaseResult r;
+    r.name = specs[i].name;
+    r.file = specs[i].file;
+    return r;
+  };
+  std::vector<CaseResult> results(specs.size());
+  run_pool(specs.size(), options.pool, job, skeleton, [&](size_t i, CaseResult&& r) {
+    results[i] = std::move(r);
+    on_done(results[i], ++finished, total);
+  });
+
+  // Back to input order, load failures where their files were found.
+  results.insert(results.end(), failed.begin(), failed.end());
+  out.results.resize(results.size());
+  for (size_t k = 0; k < results.size(); ++k) out.results[order[k]] = std::move(results[k]);
+  out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace sc

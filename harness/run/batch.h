@@ -1,0 +1,40 @@
+// A batch: find and load case files, apply --vertex/--fragment, run every case
+// in the worker pool and collect the results in input order. Shared by the
+// run, bless and render commands.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cases/case_spec.h"
+#include "run/case_runner.h"
+#include "run/worker_pool.h"
+
+namespace sc {
+
+struct BatchOptions {
+  std::vector<std::string> paths;  // case files and folders
+  std::string vertex_override, fragment_override;
+  RunOptions run;
+  PoolOptions pool;
+};
+
+struct BatchResult {
+  std::vector<CaseResult> results;  // input order; case files that failed to load are `error` results
+  Diagnostics problems;             // usage-level problems (missing paths, override files)
+  double wall_ms = 0;
+};
+
+// `on_done(result, finished_count, total)` is called in the parent as each case
+// finishes (for progress lines).
+using ProgressFn = std::function<void(const CaseResult&, int, int)>;
+
+BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done);
+
+// Loads cases without running them. A file that fails to load becomes an
+// `error` result in `failed`. `order` gets, per loaded spec and then per failed
+// file, its position among the files found, so reports keep the input order.
+std::vector<CaseSpec> load_cases(const std::vector<std::string>& paths, std::vector<CaseResult>& failed,
+                                 Diagnostics& problems, std::vector<size_t>* order = nullptr);
+
+}  // namespace sc

@@ -1,0 +1,247 @@
+#include "run/case_runner.h"
+
+#include <sys/stat.h>
+
+#include <cmath>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/text_util.h"
+#include "image/compare.h"
+#include "image/image_io.h"
+#include "render/scene.h"
+#include "render/uniform_binder.h"
+
+namespace fs = std::filesystem;
+
+namespace sc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+void fill_metrics(const Comparison& c, CaseMetrics& m) {
+  m.present = true;
+  m.max_error = c.metrics.max_error;
+  m.max_x = c.metrics.max_x;
+  m.max_y = c.metrics.max_y;
+  m.max_channel = c.metrics.max_channel;
+  m.failing_pixels = c.metrics.failing_pixels;
+  m.allowed_failing = c.metrics.allowed_failing;
+  m.differing_pixels = c.metrics.differing_pixels;
+  m.rmse = c.metrics.rmse;
+  m.psnr = std::isinf(c.metrics.psnr) ? -1.0 : c.metrics.psnr;
+  m.nonfinite_pixels = c.metrics.nonfinite_pixels;
+}
+
+std::string safe_file_name(const std::string& name) {
+  std::string s;
+  for (char ch : name) s += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.') ? ch : '_';
+  return s.empty() ? "case" : s;
+}
+
+}  // namespace
+
+bool CaseRunner::golden(const std::string& path, Image& out, std::string& error) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    error = "golden not found: " + path;
+    return false;
+  }
+  auto it = goldens_.find(path);
+  if (it != goldens_.end() && it->second.mtime == st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec &&
+      it->second.size == st.st_size) {
+    out = it->second.image;
+    return true;
+  }
+  Image img;
+  if (!read_image(path, img, error)) return false;
+  goldens_[path] = CachedGolden{st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec, st.st_size, img};
+  out = std::move(img);
+  return true;
+}
+
+CaseResult CaseRunner::run(const CaseSpec& spec) {
+  CaseResult r;
+  r.name = spec.name;
+  r.file = spec.file;
+  r.renderer = renderer_.describe();
+
+  const Mat4 view = view_matrix(spec.camera);
+  const Mat4 projection = projection_matrix(spec.camera, spec.width, spec.height);
+  FrameSpec frame;
+  frame.width = spec.width;
+  frame.height = spec.height;
+  for (int i = 0; i < 4; ++i) frame.clear[i] = static_cast<float>(spec.clear[i]);
+
+  bool binding_error = false;
+  for (const ObjectSpec& obj : spec.objects) {
+    auto t0 = Clock::now();
+    ShaderSource vs{obj.shaders.vertex, ""}, fs_src{obj.shaders.fragment, ""};
+    for (ShaderSource* s : {&vs, &fs_src}) {
+      std::string why;
+      if (!read_text_file(s->path, s->text, &why)) {
+        r.verdict = Verdict::error;
+        r.message = "cannot read shader " + s->path + ": " + why;
+        return r;
+      }
+    }
+    r.phases.load += ms_since(t0);
+    auto t1 = Clock::now();
+    ProgramBuild build = renderer_.build(vs, fs_src);
+    r.phases.build += ms_since(t1);
+    r.diagnostics.insert(r.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
+    if (build.status != ProgramBuild::Status::ok) {
+      bool compile = build.status == ProgramBuild::Status::compile_error;
+      r.verdict = compile ? Verdict::compile_error : Verdict::link_error;
+      r.message = std::string(compile ? "the shaders of '" : "the program of '") + obj.name +
+                  (compile ? "' do not compile" : "' does not link");
+      for (const auto& d : build.diagnostics)
+        if (d.severity == Severity::error) {
+          r.message += ": " + format(d);
+          break;
+        }
+      return r;
+    }
+    BuiltinUniforms builtins;
+    builtins.model = model_matrix(obj.model);
+    builtins.view = view;
+    builtins.projection = projection;
+    builtins.view_pos = spec.camera.position;
+    std::string label = "'" + obj.name + "' (" + fs::path(obj.shaders.vertex).filename().string() + " + " +
+                        fs::path(obj.shaders.fragment).filename().string() + ")";
+    Binding binding = bind_uniforms(build.uniforms, obj.uniforms, builtins, spec.file, label);
+    r.diagnostics.insert(r.diagnostics.end(), binding.diagnostics.begin(), binding.diagnostics.end());
+    if (has_errors(binding.diagnostics)) binding_error = true;
+    frame.draws.push_back(Draw{build.id, std::move(binding.settings)});
+  }
+  if (binding_error) {
+    r.verdict = Verdict::error;
+    r.message = "the case's uniform values do not fit the program";
+    return r;
+  }
+
+  RenderOutput out = renderer_.render(frame);
+  r.phases.draw = out.draw_ms;
+  r.phases.readback = out.readback_ms;
+  if (!out.ok) {
+    r.verdict = Verdict::error;
+    r.message = "rendering failed: " + out.error;
+    return r;
+  }
+
+  switch (options_.mode) {
+    case RunMode::check: check(spec, out.image, r); break;
+    case RunMode::bless: bless(spec, out.image, r); break;
+    case RunMode::render: {
+      auto t0 = Clock::now();
+      std::string why;
+      if (write_image(options_.render_output, out.image, why)) {
+        r.verdict = Verdict::pass;
+        r.message = "wrote " + options_.render_output;
+        r.written.push_back(options_.render_output);
+      } else {
+        r.verdict = Verdict::error;
+        r.message = why;
+      }
+      r.phases.write = ms_since(t0);
+      break;
+    }
+  }
+  return r;
+}
+
+void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r) {
+  if (spec.golden.empty()) {
+    r.verdict = Verdict::error;
+    r.message = "the case names no golden image";
+    r.diagnostics.push_back(make_error(spec.file, 1, 1, "case-missing-key",
+                                       "missing required key 'golden' (run `shadercheck bless` to create one)"));
+    return;
+  }
+  auto t0 = Clock::now();
+  Image gold;
+  std::string why;
+  bool have = golden(spec.golden, gold, why);
+  r.phases.golden = ms_since(t0);
+  if (!have) {
+    r.verdict = Verdict::error;
+    r.message = why;
+    r.diagnostics.push_back(make_error(spec.file, spec.golden_pos.line, spec.golden_pos.column,
+                                       "case-missing-file", "golden: " + why + " (create it with `shadercheck bless`)"));
+    return;
+  }
+  auto t1 = Clock::now();
+  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
+  Comparison c = compare_images(render, gold, spec.tolerance, is8);
+  r.phases.compare = ms_since(t1);
+  fill_metrics(c, r.metrics);
+  r.message = c.message;
+  switch (c.outcome) {
+    case CompareOutcome::pass: r.verdict = Verdict::pass; break;
+    case CompareOutcome::fail: r.verdict = Verdict::fail; break;
+    case CompareOutcome::nonfinite: r.verdict = Verdict::nonfinite; break;
+    case CompareOutcome::error: r.verdict = Verdict::error; break;
+  }
+  if (options_.out_dir.empty()) return;
+  auto t2 = Clock::now();
+  std::error_code ec;
+  fs::create_directories(options_.out_dir, ec);
+  std::string base = (fs::path(options_.out_dir) / safe_file_name(spec.name)).string();
+  // The render in the golden's own format, so it can be inspected or promoted by hand.
+  std::string render_path = base + (is8 ? ".png" : ".exr");
+  if (write_image(render_path, render, why)) r.written.push_back(render_path);
+  if (r.verdict != Verdict::pass && c.compared.width == gold.width && c.compared.height == gold.height &&
+      c.compared.channels == gold.channels) {
+    std::string diff_path = base + ".diff.png";
+    if (write_image(diff_path, amplified_difference(c.compared, gold, 8.0f), why)) r.written.push_back(diff_path);
+  }
+  r.phases.write = ms_since(t2);
+}
+
+void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r) {
+  if (spec.golden.empty()) {
+    r.verdict = Verdict::error;
+    r.message = "the case names no golden file to write (add `golden: ../golden/NAME.png`)";
+    return;
+  }
+  // Never bless what could not pass: NaN/Inf, or a blank image.
+  for (float v : render.pixels)
+    if (!std::isfinite(v)) {
+      r.verdict = Verdict::nonfinite;
+      r.message = "not blessed: the render has NaN or Inf pixels";
+      return;
+    }
+  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
+  if (is_constant(is8 ? quantize_8bit(render) : render)) {
+    r.verdict = Verdict::fail;
+    r.message = "not blessed: the render is blank (a constant image cannot be a golden)";
+    return;
+  }
+  Image gold;
+  std::string why;
+  std::error_code ec;
+  if (fs::exists(spec.golden, ec) && golden(spec.golden, gold, why)) {
+    Comparison c = compare_images(render, gold, spec.tolerance, is8);
+    if (c.outcome == CompareOutcome::pass) {
+      r.verdict = Verdict::pass;
+      r.message = c.exact ? "golden unchanged (identical)" : "golden unchanged (within tolerance: " + c.message + ")";
+      return;
+    }
+  }
+  auto t0 = Clock::now();
+  fs::create_directories(fs::path(spec.golden).parent_path(), ec);
+  if (!write_image(spec.golden, render, why)) {
+    r.verdict = Verdict::error;
+    r.message = why;
+    return;
+  }
+  r.phases.write = ms_since(t0);
+  r.verdict = Verdict::pass;
+  r.message = "wrote " + spec.golden;
+  r.written.push_back(spec.golden);
+  goldens_.erase(spec.golden);
+}
+
+}  // namespace sc
