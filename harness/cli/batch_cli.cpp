@@ -48,6 +48,8 @@ bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
 int run_batch_cli(BatchCli& cli, const char* command) {
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
     if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total);
+    if (cli.list_written)
+      for (const auto& f : r.written) std::cout << "    wrote " << f << "\n";
     std::cout.flush();
   });
   for (const auto& d : batch.problems) std::cerr << format(d) << "\n";

@@ -13,6 +13,7 @@ struct BatchCli {
   BatchOptions options;
   std::string json_path, junit_path;
   bool quiet = false;
+  bool list_written = false;  // bless: name every golden written
 };
 
 // Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, -q.

@@ -14,6 +14,7 @@ int cmd_bless(int argc, char** argv) {
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.run.mode = RunMode::bless;
+  cli.list_written = true;
   return run_batch_cli(cli, "bless");
 }
 

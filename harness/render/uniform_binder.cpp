@@ -115,7 +115,7 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
     std::string base = array_base(a);
     active_names.push_back(a.array_size > 1 ? base : a.name);
     UniformSetting setting = zeros(a.name, a.type, a.array_size);
-    bool bound = false;
+    bool bound = false, matched = false;
     for (size_t i = 0; i < values.size(); ++i) {
       const UniformValue& v = values[i];
       int element = -1;  // -1: the whole uniform (or whole array)
@@ -136,6 +136,7 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
         continue;
       }
       used[i] = true;
+      matched = true;
       std::string why = value_fit_error(v, a.type, element < 0 ? a.array_size : 1);
       if (!why.empty()) {
         out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, "uniform-type",
@@ -160,7 +161,7 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
         bound = true;
       }
     }
-    if (!bound && a.type.base != GlslBase::other) {
+    if (!bound && !matched && a.type.base != GlslBase::other) {
       out.diagnostics.push_back(make_warning(
           case_file, 0, 0, "unbound-uniform",
           "'" + (a.array_size > 1 ? base : a.name) + "' (" + a.type.name +

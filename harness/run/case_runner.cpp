@@ -97,11 +97,9 @@ CaseResult CaseRunner::run(const CaseSpec& spec) {
       r.verdict = compile ? Verdict::compile_error : Verdict::link_error;
       r.message = std::string(compile ? "the shaders of '" : "the program of '") + obj.name +
                   (compile ? "' do not compile" : "' does not link");
-      for (const auto& d : build.diagnostics)
-        if (d.severity == Severity::error) {
-          r.message += ": " + format(d);
-          break;
-        }
+      int errors = 0;
+      for (const auto& d : build.diagnostics) errors += d.severity == Severity::error;
+      r.message += " (" + std::to_string(errors) + " error" + (errors == 1 ? "" : "s") + ")";
       return r;
     }
     BuiltinUniforms builtins;

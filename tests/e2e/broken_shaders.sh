@@ -1,0 +1,25 @@
+# Broken submissions checked against the reference goldens each get the right
+# verdict, with compiler messages on the submission's own file and line.
+source "$(dirname "$0")/lib.sh"
+C="$SOURCE_DIR/cases"
+S="$E2E/shaders"
+check() {  # check CASE FRAGMENT WANTED-VERDICT WANTED-STATUS
+  expect_status "$4" "$SHADERCHECK" run "$C/$1" --fragment "$S/$2" --json "$TMP/r.json"
+  local got
+  got=$(verdict_of "$TMP/r.json" "$(basename "$1" .yaml)")
+  [ "$got" = "$3" ] || fail "$2 on $1: expected $3, got $got"
+  echo "ok: $2 on $1 -> $got"
+}
+check basic_lighting/basic-lit-away.yaml compile_error.frag compile_error 1
+expect_output "compile_error.frag:20:24: error: \`lightColour' undeclared"
+check basic_lighting/basic-lit-away.yaml link_error.frag link_error 1
+expect_output "declared as type \`vec3', but fragment shader input declared as type \`vec4'"
+check basic_lighting/basic-lit-away.yaml missing_max_diffuse.frag fail 1
+check specular/specular-highlight.yaml reflect_sign.frag fail 1
+check specular/specular-oblique.yaml reflect_sign.frag fail 1
+check specular/specular-oblique.yaml pow_no_max.frag nonfinite 1
+expect_output "NaN or Inf"
+check materials/materials-gold.yaml hardcoded_shininess.frag fail 1
+check materials/materials-emerald-away.yaml hardcoded_shininess.frag fail 1
+# The reference shader itself, given explicitly, still passes.
+check specular/specular-highlight.yaml ../../../shaders/specular.frag pass 0
