@@ -73,3 +73,11 @@ add_executable(shadercheck-engine
   cli/cmd_bless.cpp
   cli/cmd_render.cpp)
 target_link_libraries(shadercheck-engine PRIVATE sc_run CLI11::CLI11)
+
+# Later layers: each folder's CMakeLists.txt defines its library and adds its
+# command sources to shadercheck-engine (target_sources + target_link_libraries).
+foreach(layer accuracy grade)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
