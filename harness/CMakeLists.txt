@@ -14,7 +14,8 @@ add_library(sc_core STATIC
   core/diagnostic.cpp
   core/text_util.cpp
   core/tolerance.cpp
-  core/mesa_log.cpp)
+  core/mesa_log.cpp
+  core/digest.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC
@@ -53,6 +54,7 @@ target_link_libraries(sc_report PUBLIC sc_core PRIVATE nlohmann_json::nlohmann_j
 
 add_library(sc_run STATIC
   run/case_runner.cpp
+  run/golden_digests.cpp
   run/worker_pool.cpp
   run/batch.cpp)
 target_link_libraries(sc_run PUBLIC sc_core sc_cases sc_render sc_image sc_report)

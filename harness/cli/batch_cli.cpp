@@ -10,6 +10,7 @@
 #include "report/console.h"
 #include "report/junit.h"
 #include "report/result_json.h"
+#include "run/golden_digests.h"
 
 namespace sc {
 
@@ -46,6 +47,7 @@ bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
 }
 
 int run_batch_cli(BatchCli& cli, const char* command) {
+  cli.options.run.cache_dir = GoldenDigests::default_dir();
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
     if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total);
     if (cli.list_written)

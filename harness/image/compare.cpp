@@ -85,20 +85,23 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
   m.allowed_failing = tol.allowed_failing(W, H);
 
   // Non-finite values first: OIIO's own compare reports NaN as "no failure".
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      bool bad = false;
-      for (int c = 0; c < C; ++c) {
-        float v = render.at(x, y, c);
-        if (!std::isfinite(v) && !same_class(v, golden.at(x, y, c))) bad = true;
-      }
-      if (bad) {
-        if (m.nonfinite_pixels++ == 0) {
+  // One linear pass over the floats; the per-pixel search only runs when it finds some.
+  bool all_finite = true;
+  for (float v : render.pixels) all_finite &= std::isfinite(v);
+  if (!all_finite) {
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        bool bad = false;
+        for (int c = 0; c < C; ++c) {
+          float v = render.at(x, y, c);
+          if (!std::isfinite(v) && !same_class(v, golden.at(x, y, c))) bad = true;
+        }
+        if (bad && m.nonfinite_pixels++ == 0) {
           m.first_nonfinite_x = x;
           m.first_nonfinite_y = y;
         }
       }
-    }
+  }
   if (m.nonfinite_pixels > 0) {
     out.outcome = CompareOutcome::nonfinite;
     out.message = std::to_string(m.nonfinite_pixels) + " pixel" + (m.nonfinite_pixels == 1 ? "" : "s") +
@@ -109,25 +112,35 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
     return out;
   }
 
-  out.compared = golden_is_8bit ? quantize_8bit(render) : render;
-  const Image& r = out.compared;
   if (is_constant(golden)) {
     out.message = "the golden is blank (every pixel is " + pixel_text(golden, 0, 0) +
                   "): a constant image cannot tell a right shader from a wrong one";
     return out;
   }
-  if (is_constant(r)) {
-    out.outcome = CompareOutcome::fail;
-    out.message = "the render is blank (every pixel is " + pixel_text(r, 0, 0) + ")";
+  // The common case in CI: identical to the golden. Checked without building the
+  // quantised copy (a 1 MB allocation costs more than the comparison itself).
+  bool identical = true;
+  const size_t n = render.pixels.size();
+  if (golden_is_8bit) {
+    const float* table = quantize_8bit_table();
+    for (size_t i = 0; i < n && identical; ++i)
+      identical = table[quantize_8bit_code(render.pixels[i])] == golden.pixels[i];
+  } else {
+    identical = std::memcmp(render.pixels.data(), golden.pixels.data(), n * sizeof(float)) == 0;
   }
-
-  if (out.outcome != CompareOutcome::fail &&
-      std::memcmp(r.pixels.data(), golden.pixels.data(), r.pixels.size() * sizeof(float)) == 0) {
+  // Identical to a golden that is not blank: the render is not blank either.
+  if (identical) {
     out.outcome = CompareOutcome::pass;
     out.exact = true;
     m.psnr = std::numeric_limits<double>::infinity();
     out.message = "identical";
     return out;
+  }
+  out.compared = golden_is_8bit ? quantize_8bit(render) : render;
+  const Image& r = out.compared;
+  if (is_constant(r)) {
+    out.outcome = CompareOutcome::fail;
+    out.message = "the render is blank (every pixel is " + pixel_text(r, 0, 0) + ")";
   }
 
   Gate gate(r, golden, tol);
@@ -138,6 +151,9 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
       for (int c = 0; c < C; ++c) {
         float a = r.at(x, y, c), g = golden.at(x, y, c);
         double d = same_class(a, g) ? 0.0 : std::fabs(static_cast<double>(a) - g);
+        // A finite render under a NaN golden: no number, so the largest difference
+        // (NaN would reset the running maximum and hide the larger ones before it).
+        if (std::isnan(d)) d = std::numeric_limits<double>::infinity();
         if (std::isfinite(d)) sum_sq += d * d;
         if (!(d <= m.max_error)) {  // also catches inf in the golden
           m.max_error = d;

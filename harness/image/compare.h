@@ -37,7 +37,7 @@ struct Comparison {
   std::string message;
   bool exact = false;
   CompareMetrics metrics;
-  Image compared;                // the render as compared (quantised for PNG goldens)
+  Image compared;                // the render as compared (quantised for PNG goldens); empty when exact
 };
 
 Comparison compare_images(const Image& render, const Image& golden, const Tolerance& tol, bool golden_is_8bit);

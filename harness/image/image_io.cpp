@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -34,7 +35,18 @@ bool read_image(const std::string& path, Image& out, std::string& error) {
     return false;
   }
   Image img(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+  bool ok;
+  if (spec.format == OIIO::TypeDesc::UINT8) {
+    // Decoding to bytes and mapping them through OIIO's own byte->float table is
+    // bit-identical to asking OIIO for floats, and about twice as fast.
+    std::vector<unsigned char> bytes(img.pixels.size());
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data());
+    const float* table = quantize_8bit_table();
+    for (size_t i = 0; ok && i < bytes.size(); ++i) img.pixels[i] = table[bytes[i]];
+  } else {
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data());
+  }
+  if (!ok) {
     error = "cannot decode image " + path + ": " + in->geterror();
     return false;
   }
@@ -42,12 +54,30 @@ bool read_image(const std::string& path, Image& out, std::string& error) {
   return true;
 }
 
+namespace {
+
+// The float values OIIO gives for 8-bit codes 0..255 when it reads a PNG. Built
+// with OIIO's own conversion so a quantised render is bit-identical to a decoded
+// golden (plain v / 255.0f differs from it in the last bit for some codes).
+const float* byte_to_float_table() {
+  static const std::array<float, 256> table = [] {
+    std::array<unsigned char, 256> codes;
+    std::array<float, 256> t;
+    for (int i = 0; i < 256; ++i) codes[i] = static_cast<unsigned char>(i);
+    OIIO::convert_pixel_values(OIIO::TypeDesc::UINT8, codes.data(), OIIO::TypeDesc::FLOAT, t.data(), 256);
+    return t;
+  }();
+  return table.data();
+}
+
+}  // namespace
+
+const float* quantize_8bit_table() { return byte_to_float_table(); }
+
 Image quantize_8bit(const Image& img) {
-  Image q = img;
-  for (float& v : q.pixels) {
-    float c = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
-    v = std::round(c * 255.0f) / 255.0f;
-  }
+  const float* table = byte_to_float_table();
+  Image q(img.width, img.height, img.channels);
+  for (size_t i = 0; i < img.pixels.size(); ++i) q.pixels[i] = table[quantize_8bit_code(img.pixels[i])];
   return q;
 }
 
@@ -74,11 +104,7 @@ bool write_image(const std::string& path, const Image& img, std::string& error) 
   bool ok;
   if (fmt == ImageFormat::png) {
     std::vector<unsigned char> bytes(img.pixels.size());
-    for (size_t i = 0; i < bytes.size(); ++i) {
-      float v = img.pixels[i];
-      float c = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
-      bytes[i] = static_cast<unsigned char>(std::lround(c * 255.0f));
-    }
+    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = quantize_8bit_code(img.pixels[i]);
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   } else {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());

@@ -23,6 +23,13 @@ bool write_image(const std::string& path, const Image& img, std::string& error);
 
 // The render as a PNG golden stores it: clamp to [0,1], round to 8 bits; NaN -> 0.
 Image quantize_8bit(const Image& img);
+// The same mapping one value at a time: the 8-bit code, and the float a decoded
+// PNG holds for each code (index it with the code).
+inline unsigned char quantize_8bit_code(float v) {
+  float c = v != v ? 0.0f : (v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v));  // NaN -> 0
+  return static_cast<unsigned char>(c * 255.0f + 0.5f);
+}
+const float* quantize_8bit_table();
 
 // |a - b| * gain, clamped to [0,1], alpha 1: what reviewers look at on a failure.
 Image amplified_difference(const Image& a, const Image& b, float gain);

@@ -159,6 +159,18 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r)
     return;
   }
   auto t0 = Clock::now();
+  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
+  Digest key;
+  bool have_key = false;
+  if (identical_to_known_golden(spec, render, is8, key, have_key)) {
+    r.phases.golden = ms_since(t0);
+    r.verdict = Verdict::pass;
+    r.message = "identical";
+    r.metrics.present = true;
+    r.metrics.psnr = -1;  // infinite
+    write_outputs(spec, render, nullptr, is8, r);
+    return;
+  }
   Image gold;
   std::string why;
   bool have = golden(spec.golden, gold, why);
@@ -171,9 +183,10 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r)
     return;
   }
   auto t1 = Clock::now();
-  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
   Comparison c = compare_images(render, gold, spec.tolerance, is8);
   r.phases.compare = ms_since(t1);
+  if (have_key) digests_.store(key, GoldenFacts{pixel_digest(gold, is8), gold.width, gold.height, gold.channels,
+                                                 is_constant(gold)});
   fill_metrics(c, r.metrics);
   r.message = c.message;
   switch (c.outcome) {
@@ -182,20 +195,45 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r)
     case CompareOutcome::nonfinite: r.verdict = Verdict::nonfinite; break;
     case CompareOutcome::error: r.verdict = Verdict::error; break;
   }
+  write_outputs(spec, render, r.verdict == Verdict::pass ? nullptr : &c, is8, r);
+}
+
+void CaseRunner::write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed, bool is8,
+                               CaseResult& r) {
   if (options_.out_dir.empty()) return;
-  auto t2 = Clock::now();
+  auto t0 = Clock::now();
   std::error_code ec;
   fs::create_directories(options_.out_dir, ec);
   std::string base = (fs::path(options_.out_dir) / safe_file_name(spec.name)).string();
+  std::string why;
   // The render in the golden's own format, so it can be inspected or promoted by hand.
   std::string render_path = base + (is8 ? ".png" : ".exr");
   if (write_image(render_path, render, why)) r.written.push_back(render_path);
-  if (r.verdict != Verdict::pass && c.compared.width == gold.width && c.compared.height == gold.height &&
-      c.compared.channels == gold.channels) {
-    std::string diff_path = base + ".diff.png";
-    if (write_image(diff_path, amplified_difference(c.compared, gold, 8.0f), why)) r.written.push_back(diff_path);
+  if (failed && failed->compared.width > 0) {
+    auto it = goldens_.find(spec.golden);
+    if (it != goldens_.end() && it->second.image.width == failed->compared.width &&
+        it->second.image.height == failed->compared.height &&
+        it->second.image.channels == failed->compared.channels) {
+      std::string diff_path = base + ".diff.png";
+      if (write_image(diff_path, amplified_difference(failed->compared, it->second.image, 8.0f), why))
+        r.written.push_back(diff_path);
+    }
   }
-  r.phases.write = ms_since(t2);
+  r.phases.write = ms_since(t0);
+}
+
+bool CaseRunner::identical_to_known_golden(const CaseSpec& spec, const Image& render, bool is8, Digest& key,
+                                           bool& have_key) {
+  have_key = digests_.file_key(spec.golden, key);
+  GoldenFacts facts;
+  if (!have_key || !digests_.lookup(key, facts)) return false;
+  if (facts.constant || facts.width != render.width || facts.height != render.height ||
+      facts.channels != render.channels)
+    return false;
+  // NaN quantises to 0 in a PNG: a non-finite render must take the full path.
+  for (float v : render.pixels)
+    if (!std::isfinite(v)) return false;
+  return pixel_digest(render, is8) == facts.pixels;
 }
 
 void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r) {

@@ -9,9 +9,12 @@
 #include "cases/case_spec.h"
 #include "core/image.h"
 #include "render/renderer.h"
+#include "run/golden_digests.h"
 #include "report/case_result.h"
 
 namespace sc {
+
+struct Comparison;
 
 enum class RunMode {
   check,   // compare with the golden; never writes goldens
@@ -23,18 +26,24 @@ struct RunOptions {
   RunMode mode = RunMode::check;
   std::string out_dir;        // check: write NAME.png (render) and, on failure, NAME.diff.png here
   std::string render_output;  // render: the file to write (.png or .exr)
+  std::string cache_dir;      // golden digests across runs (GoldenDigests); "" = this worker only
 };
 
 class CaseRunner {
  public:
-  CaseRunner(Renderer& renderer, RunOptions options) : renderer_(renderer), options_(std::move(options)) {}
+  CaseRunner(Renderer& renderer, RunOptions options)
+      : renderer_(renderer), options_(std::move(options)), digests_(options_.cache_dir) {}
 
   CaseResult run(const CaseSpec& spec);
 
  private:
   bool golden(const std::string& path, Image& out, std::string& error);
+  bool identical_to_known_golden(const CaseSpec& spec, const Image& render, bool is8, Digest& key, bool& have_key);
   void check(const CaseSpec& spec, const Image& render, CaseResult& r);
   void bless(const CaseSpec& spec, const Image& render, CaseResult& r);
+  // --out: the render always; the amplified difference when `failed` is given.
+  void write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed, bool is8,
+                     CaseResult& r);
 
   struct CachedGolden {
     long long mtime = 0;
@@ -45,6 +54,7 @@ class CaseRunner {
   Renderer& renderer_;
   RunOptions options_;
   std::map<std::string, CachedGolden> goldens_;
+  GoldenDigests digests_;
   std::map<std::string, std::string> sources_;  // path -> text, for this worker's lifetime
 };
 

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Marginal cost of a case that shares its shader pair with others (issue: at most
+2 ms per additional case at 256x256, whole-image comparison, --jobs 1).
+
+Generates N cases on the shipped specular pair that differ in their uniforms, each
+with its own golden (blessed first), then times `shadercheck run --jobs 1` on 1
+and on N cases, several times, with cold caches (a fresh Mesa shader cache and a
+fresh golden-digest cache) and warm ones. Prints a Markdown
+table for docs/BENCHMARKS.md and the median per-phase times from --json.
+
+usage: scripts/bench_run.py [--cases 101] [--repeats 7] [--size 256]
+"""
+import argparse, json, os, shutil, statistics, subprocess, sys, tempfile, time, platform
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SC = os.path.join(ROOT, "build", "shadercheck")
+if not os.path.exists(SC):
+    SC = os.path.join(ROOT, "build", "shadercheck-engine")
+
+
+def make_cases(folder, n, size):
+    os.makedirs(os.path.join(folder, "g"), exist_ok=True)
+    for i in range(n):
+        t = i / max(1, n - 1)
+        with open(os.path.join(folder, f"c{i:04d}.yaml"), "w") as f:
+            f.write(f"""shaders: {{vertex: {ROOT}/shaders/specular.vert, fragment: {ROOT}/shaders/specular.frag}}
+size: [{size}, {size}]
+camera: {{position: [0, 0, 3]}}
+uniforms:
+  objectColor: [{0.3 + 0.7 * t:.4f}, 0.5, {1.0 - 0.6 * t:.4f}]
+  lightColor: [1.0, 1.0, 1.0]
+  lightPos: [{0.2 + 0.8 * t:.4f}, 0.6, 2.0]
+golden: g/c{i:04d}.png
+""")
+
+
+def run(folder, files, cache, json_path=None):
+    # Both caches live in `cache`: Mesa's shader cache and shadercheck's golden digests.
+    env = dict(os.environ, MESA_SHADER_CACHE_DIR=os.path.join(cache, "mesa"),
+               SHADERCHECK_CACHE_DIR=os.path.join(cache, "digests"))
+    cmd = [SC, "run", "--jobs", "1", "-q"] + files
+    if json_path:
+        cmd += ["--json", json_path]
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    dt = (time.perf_counter() - t0) * 1000
+    if p.returncode != 0:
+        sys.exit(f"run failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
+    return dt
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cases", type=int, default=101)
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--size", type=int, default=256)
+    a = ap.parse_args()
+    tmp = tempfile.mkdtemp(prefix="sc_bench_")
+    try:
+        make_cases(tmp, a.cases, a.size)
+        files = sorted(os.path.join(tmp, f) for f in os.listdir(tmp) if f.endswith(".yaml"))
+        warm = os.path.join(tmp, "cache-warm")
+        subprocess.run([SC, "bless", "--jobs", "1", "-q", tmp], check=True, capture_output=True,
+                       env=dict(os.environ, MESA_SHADER_CACHE_DIR=os.path.join(warm, "mesa")))
+        run(tmp, files, warm)  # fills the warm caches
+        rows = {}
+        for label in ("cold", "warm"):
+            one, many = [], []
+            for r in range(a.repeats):
+                cache = warm if label == "warm" else os.path.join(tmp, f"cache-cold-{r}")
+                if label == "cold":
+                    shutil.rmtree(cache, ignore_errors=True)
+                one.append(run(tmp, files[:1], cache))
+                if label == "cold":
+                    shutil.rmtree(cache, ignore_errors=True)
+                many.append(run(tmp, files, cache, os.path.join(tmp, "r.json")))
+            rows[label] = (statistics.median(one), statistics.median(many))
+        phases = json.load(open(os.path.join(tmp, "r.json")))["cases"]
+        later = phases[1:]  # every case after the first shares the compiled program
+        med = {k: statistics.median(c["phases_ms"][k] for c in later) for k in later[0]["phases_ms"]}
+        first = phases[0]["phases_ms"]
+        print(f"machine: {platform.machine()}, {os.cpu_count()} cores; {platform.platform()}")
+        print(f"{a.cases} cases on one shader pair, {a.size}x{a.size}, --jobs 1, median of {a.repeats} runs\n")
+        print("| caches (Mesa shaders, golden digests) | 1 case (ms) | %d cases (ms) | per additional case (ms) |" % a.cases)
+        print("|---|---|---|---|")
+        for label, (o, m) in rows.items():
+            print(f"| {label} | {o:.1f} | {m:.1f} | {(m - o) / (a.cases - 1):.2f} |")
+        print("\nper-phase medians inside the worker, cases 2..N (ms):", ", ".join(f"{k} {v:.3f}" for k, v in med.items()))
+        print("first case of the worker (ms):", ", ".join(f"{k} {v:.3f}" for k, v in first.items()))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
