@@ -38,8 +38,8 @@ bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
     status = app.exit(e);
     return true;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "shadercheck " << app.get_name() << ": error: " << e.what() << "\n"
-              << "run 'shadercheck " << app.get_name() << " --help' for usage\n";
+    std::cerr << app.get_name() << ": error: " << e.what() << "\n"
+              << "run '" << app.get_name() << " --help' for usage\n";
     status = to_int(ExitStatus::usage);
     return true;
   }

@@ -6,7 +6,7 @@ namespace sc {
 int cmd_bless(int argc, char** argv) {
   CLI::App app{"Render each case with its own shaders and write its golden image, only where the golden is "
                "missing or the render no longer passes against it. Lists every golden written.",
-               "bless"};
+               "shadercheck bless"};
   BatchCli cli;
   add_batch_options(app, cli);
   app.footer("Refuses to write a golden from a render that has NaN/Inf pixels or is blank.\n"

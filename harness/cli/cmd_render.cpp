@@ -5,7 +5,7 @@ namespace sc {
 
 int cmd_render(int argc, char** argv) {
   CLI::App app{"Render one case to an image file (.png: clamped and quantised to 8 bits; .exr: 32-bit float).",
-               "render"};
+               "shadercheck render"};
   BatchCli cli;
   std::string case_path;
   app.add_option("case", case_path, "the case file")->required()->check(CLI::ExistingFile);

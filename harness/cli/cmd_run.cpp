@@ -4,7 +4,7 @@
 namespace sc {
 
 int cmd_run(int argc, char** argv) {
-  CLI::App app{"Render every case and compare it with its golden image. Never writes goldens.", "run"};
+  CLI::App app{"Render every case and compare it with its golden image. Never writes goldens.", "shadercheck run"};
   BatchCli cli;
   add_batch_options(app, cli);
   app.add_option("--out", cli.options.run.out_dir,

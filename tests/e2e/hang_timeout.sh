@@ -24,5 +24,8 @@ PY
 elapsed=$(python3 -c "print($end - $start)")
 python3 -c "import sys; sys.exit(0 if $elapsed < 6 else 1)" || fail "batch took ${elapsed}s"
 sleep 0.2
-if pgrep -f "shadercheck-engine run $TMP" >/dev/null; then fail "a worker was left behind"; fi
+# No process of this run is left (procps may not be installed: read /proc directly).
+for f in /proc/[0-9]*/cmdline; do
+  if tr '\0' ' ' <"$f" 2>/dev/null | grep -q "run $TMP/cases"; then fail "a worker was left behind: $f"; fi
+done
 echo "ok: timeout in limit, batch went on, ${elapsed}s"
