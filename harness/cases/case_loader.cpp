@@ -25,8 +25,18 @@ class Reader {
 
   SourcePos pos(const YAML::Node& n) const {
     YAML::Mark m = n.Mark();
+    // An empty value ("camera:" and nothing after it) carries the position of the
+    // next token, often on the next line: place it at its key instead.
+    if (n.IsNull())
+      for (const auto& [node, key_mark] : null_values_)
+        if (node.is(n)) m = key_mark;
     if (m.line < 0) return {};
     return {m.line + 1, m.column + 1};
+  }
+
+  void remember_null_values(const YAML::Node& map) {
+    for (auto it = map.begin(); it != map.end(); ++it)
+      if (it->second.IsNull()) null_values_.emplace_back(it->second, it->first.Mark());
   }
 
   void error(const YAML::Node& n, const std::string& key_path, const std::string& message,
@@ -41,8 +51,18 @@ class Reader {
       error(n, key_path, "expected a mapping (key: value)", "case-type");
       return false;
     }
+    remember_null_values(n);
+    std::vector<std::pair<std::string, int>> seen;  // key, line
     for (auto it = n.begin(); it != n.end(); ++it) {
       std::string key = it->first.Scalar();
+      auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& k) { return k.first == key; });
+      if (first != seen.end()) {
+        // yaml-cpp keeps both and n[key] sees only the first: the second would be ignored silently.
+        error(it->first, key_path.empty() ? key : key_path + "." + key,
+              "duplicate key '" + key + "' (first at line " + std::to_string(first->second) + ")", "case-duplicate");
+        continue;
+      }
+      seen.emplace_back(key, pos(it->first).line);
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       std::string hint = closest_match(key, allowed);
       std::string where = key_path.empty() ? key : key_path + "." + key;
@@ -166,6 +186,22 @@ class Reader {
     }
   }
 
+  // A .png or .exr path, resolved; it need not exist yet (bless writes it).
+  bool image_path(const YAML::Node& n, const std::string& key_path, std::string& out) {
+    if (!n.IsScalar() || n.Scalar().empty()) {
+      error(n, key_path, "expected a file path, got " + describe(n), "case-type");
+      return false;
+    }
+    out = resolve(n.Scalar());
+    std::string ext = fs::path(out).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext != ".png" && ext != ".exr") {
+      error(n, key_path, "a golden must be a .png or .exr file, got '" + ext + "'", "case-value");
+      return false;
+    }
+    return true;
+  }
+
   void camera(const YAML::Node& n, const std::string& key_path, Camera& c) {
     if (!check_map(n, key_path, {"position", "target", "up", "fov", "near", "far"})) return;
     if (n["position"]) vec3(n["position"], key_path + ".position", c.position);
@@ -188,6 +224,7 @@ class Reader {
       error(n, key_path, "expected a mapping of uniform names to values", "case-type");
       return;
     }
+    remember_null_values(n);
     for (auto it = n.begin(); it != n.end(); ++it) {
       std::string name = prefix + it->first.Scalar();
       std::string path = key_path + "." + it->first.Scalar();
@@ -364,15 +401,27 @@ class Reader {
     }
     if (YAML::Node n = root["golden"]) {
       c.golden_pos = pos(n);
-      if (!n.IsScalar() || n.Scalar().empty()) {
-        error(n, "golden", "expected a file path, got " + describe(n), "case-type");
+      image_path(n, "golden", c.golden);
+    }
+    if (YAML::Node n = root["alternates"]) {
+      if (!n.IsSequence()) {
+        error(n, "alternates", "expected a list of {file, renderer}", "case-type");
       } else {
-        c.golden = resolve(n.Scalar());
-        std::string ext = fs::path(c.golden).extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-        if (ext != ".png" && ext != ".exr")
-          error(n, "golden", "a golden must be a .png or .exr file, got '" + ext + "'", "case-value");
+        for (size_t i = 0; i < n.size(); ++i) {
+          std::string key = "alternates[" + std::to_string(i) + "]";
+          AlternateGolden alt;
+          alt.pos = pos(n[i]);
+          if (n[i].IsScalar()) {
+            image_path(n[i], key, alt.path);
+          } else if (check_map(n[i], key, {"file", "renderer"})) {
+            if (n[i]["file"]) image_path(n[i]["file"], key + ".file", alt.path);
+            else error(n[i], key, "missing required key 'file'", "case-missing-key");
+            if (n[i]["renderer"]) alt.renderer = n[i]["renderer"].Scalar();
+          }
+          c.alternates.push_back(std::move(alt));
+        }
       }
+      if (c.golden.empty()) error(n, "alternates", "alternates need a main 'golden' too", "case-missing-key");
     }
     if (YAML::Node n = root["tolerance"]) tolerance(n, c.tolerance);
   }
@@ -380,6 +429,7 @@ class Reader {
  private:
   std::string file_;
   fs::path dir_;
+  std::vector<std::pair<YAML::Node, YAML::Mark>> null_values_;  // empty values and their keys' positions
 };
 
 }  // namespace
@@ -387,7 +437,7 @@ class Reader {
 const std::vector<std::string>& case_top_level_keys() {
   static const std::vector<std::string> keys = {"name",    "description", "shaders", "size",   "camera",
                                                 "model",   "uniforms",    "objects", "clear",  "golden",
-                                                "tolerance"};
+                                                "alternates", "tolerance"};
   return keys;
 }
 

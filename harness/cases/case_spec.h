@@ -60,6 +60,15 @@ struct ObjectSpec {
   std::vector<UniformValue> uniforms;
 };
 
+// A further accepted golden. `renderer`, when set, limits it to renderers whose
+// fingerprint ("GL_RENDERER; GL_VERSION", e.g. "softpipe; 3.3 (Core Profile) Mesa
+// 22.3.6") contains that text: a renderer that needs its own golden gets one.
+struct AlternateGolden {
+  std::string path;
+  std::string renderer;
+  SourcePos pos;
+};
+
 struct CaseSpec {
   std::string file;         // the case file, as found
   std::string name;
@@ -70,6 +79,7 @@ struct CaseSpec {
   std::array<double, 4> clear{0, 0, 0, 1};
   std::string golden;       // resolved path; may not exist yet (bless writes it)
   SourcePos golden_pos;
+  std::vector<AlternateGolden> alternates;  // the case passes if any applicable golden passes
   Tolerance tolerance;
 };
 

@@ -150,6 +150,18 @@ CaseResult CaseRunner::run(const CaseSpec& spec) {
   return r;
 }
 
+std::vector<CaseRunner::Candidate> CaseRunner::candidates(const CaseSpec& spec) const {
+  // Goldens for this renderer first, then the main one, then other alternates.
+  std::vector<Candidate> out;
+  const std::string fingerprint = renderer_.describe();
+  for (const auto& a : spec.alternates)
+    if (!a.renderer.empty() && fingerprint.find(a.renderer) != std::string::npos) out.push_back({a.path, a.pos});
+  out.push_back({spec.golden, spec.golden_pos});
+  for (const auto& a : spec.alternates)
+    if (a.renderer.empty()) out.push_back({a.path, a.pos});
+  return out;
+}
+
 void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r) {
   if (spec.golden.empty()) {
     r.verdict = Verdict::error;
@@ -158,49 +170,66 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r)
                                        "missing required key 'golden' (run `shadercheck bless` to create one)"));
     return;
   }
-  auto t0 = Clock::now();
-  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
-  Digest key;
-  bool have_key = false;
-  if (identical_to_known_golden(spec, render, is8, key, have_key)) {
-    r.phases.golden = ms_since(t0);
-    r.verdict = Verdict::pass;
-    r.message = "identical";
-    r.metrics.present = true;
-    r.metrics.psnr = -1;  // infinite
-    write_outputs(spec, render, nullptr, is8, r);
-    return;
+  const std::vector<Candidate> goldens = candidates(spec);
+  bool reported = false;
+  for (const Candidate& g : goldens) {
+    const std::string suffix = goldens.size() > 1 ? " (golden " + g.path + ")" : "";
+    auto t0 = Clock::now();
+    bool is8 = image_format_of(g.path) == ImageFormat::png;
+    Digest key;
+    bool have_key = false;
+    if (identical_to_known_golden(g.path, render, is8, key, have_key)) {
+      r.phases.golden += ms_since(t0);
+      r.verdict = Verdict::pass;
+      r.message = "identical" + suffix;
+      r.metrics = CaseMetrics{};
+      r.metrics.present = true;
+      r.metrics.psnr = -1;  // infinite
+      write_outputs(spec, render, nullptr, g.path, r);
+      return;
+    }
+    Image gold;
+    std::string why;
+    bool have = golden(g.path, gold, why);
+    r.phases.golden += ms_since(t0);
+    if (!have) {
+      r.verdict = Verdict::error;
+      r.message = why;
+      r.diagnostics.push_back(make_error(spec.file, g.pos.line, g.pos.column, "case-missing-file",
+                                         "golden: " + why + " (create it with `shadercheck bless`)"));
+      return;
+    }
+    auto t1 = Clock::now();
+    Comparison c = compare_images(render, gold, spec.tolerance, is8);
+    r.phases.compare += ms_since(t1);
+    if (have_key)
+      digests_.store(key, GoldenFacts{pixel_digest(gold, is8), gold.width, gold.height, gold.channels,
+                                      is_constant(gold)});
+    // Report the first golden that passes, else the closest one (fewest failing pixels).
+    bool better = !reported || c.outcome == CompareOutcome::pass ||
+                  (c.outcome == CompareOutcome::fail && r.verdict == Verdict::fail &&
+                   c.metrics.failing_pixels < r.metrics.failing_pixels);
+    if (better) {
+      reported = true;
+      fill_metrics(c, r.metrics);
+      r.message = c.message + suffix;
+      switch (c.outcome) {
+        case CompareOutcome::pass: r.verdict = Verdict::pass; break;
+        case CompareOutcome::fail: r.verdict = Verdict::fail; break;
+        case CompareOutcome::nonfinite: r.verdict = Verdict::nonfinite; break;
+        case CompareOutcome::error: r.verdict = Verdict::error; break;
+      }
+      write_outputs(spec, render, r.verdict == Verdict::pass ? nullptr : &c, g.path, r);
+    }
+    if (r.verdict == Verdict::pass || r.verdict == Verdict::nonfinite) return;
   }
-  Image gold;
-  std::string why;
-  bool have = golden(spec.golden, gold, why);
-  r.phases.golden = ms_since(t0);
-  if (!have) {
-    r.verdict = Verdict::error;
-    r.message = why;
-    r.diagnostics.push_back(make_error(spec.file, spec.golden_pos.line, spec.golden_pos.column,
-                                       "case-missing-file", "golden: " + why + " (create it with `shadercheck bless`)"));
-    return;
-  }
-  auto t1 = Clock::now();
-  Comparison c = compare_images(render, gold, spec.tolerance, is8);
-  r.phases.compare = ms_since(t1);
-  if (have_key) digests_.store(key, GoldenFacts{pixel_digest(gold, is8), gold.width, gold.height, gold.channels,
-                                                 is_constant(gold)});
-  fill_metrics(c, r.metrics);
-  r.message = c.message;
-  switch (c.outcome) {
-    case CompareOutcome::pass: r.verdict = Verdict::pass; break;
-    case CompareOutcome::fail: r.verdict = Verdict::fail; break;
-    case CompareOutcome::nonfinite: r.verdict = Verdict::nonfinite; break;
-    case CompareOutcome::error: r.verdict = Verdict::error; break;
-  }
-  write_outputs(spec, render, r.verdict == Verdict::pass ? nullptr : &c, is8, r);
 }
 
-void CaseRunner::write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed, bool is8,
-                               CaseResult& r) {
+void CaseRunner::write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed,
+                               const std::string& golden_path, CaseResult& r) {
   if (options_.out_dir.empty()) return;
+  r.written.clear();  // a later, closer golden replaces what an earlier one wrote
+  const bool is8 = image_format_of(golden_path) == ImageFormat::png;
   auto t0 = Clock::now();
   std::error_code ec;
   fs::create_directories(options_.out_dir, ec);
@@ -210,7 +239,7 @@ void CaseRunner::write_outputs(const CaseSpec& spec, const Image& render, const 
   std::string render_path = base + (is8 ? ".png" : ".exr");
   if (write_image(render_path, render, why)) r.written.push_back(render_path);
   if (failed && failed->compared.width > 0) {
-    auto it = goldens_.find(spec.golden);
+    auto it = goldens_.find(golden_path);
     if (it != goldens_.end() && it->second.image.width == failed->compared.width &&
         it->second.image.height == failed->compared.height &&
         it->second.image.channels == failed->compared.channels) {
@@ -222,9 +251,9 @@ void CaseRunner::write_outputs(const CaseSpec& spec, const Image& render, const 
   r.phases.write = ms_since(t0);
 }
 
-bool CaseRunner::identical_to_known_golden(const CaseSpec& spec, const Image& render, bool is8, Digest& key,
-                                           bool& have_key) {
-  have_key = digests_.file_key(spec.golden, key);
+bool CaseRunner::identical_to_known_golden(const std::string& golden_path, const Image& render, bool is8,
+                                           Digest& key, bool& have_key) {
+  have_key = digests_.file_key(golden_path, key);
   GoldenFacts facts;
   if (!have_key || !digests_.lookup(key, facts)) return false;
   if (facts.constant || facts.width != render.width || facts.height != render.height ||
@@ -249,35 +278,39 @@ void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r)
       r.message = "not blessed: the render has NaN or Inf pixels";
       return;
     }
-  bool is8 = image_format_of(spec.golden) == ImageFormat::png;
+  const std::vector<Candidate> goldens = candidates(spec);
+  bool is8 = image_format_of(goldens.front().path) == ImageFormat::png;
   if (is_constant(is8 ? quantize_8bit(render) : render)) {
     r.verdict = Verdict::fail;
     r.message = "not blessed: the render is blank (a constant image cannot be a golden)";
     return;
   }
-  Image gold;
   std::string why;
   std::error_code ec;
-  if (fs::exists(spec.golden, ec) && golden(spec.golden, gold, why)) {
-    Comparison c = compare_images(render, gold, spec.tolerance, is8);
+  for (const Candidate& g : goldens) {
+    Image gold;
+    if (!fs::exists(g.path, ec) || !golden(g.path, gold, why)) continue;
+    Comparison c = compare_images(render, gold, spec.tolerance, image_format_of(g.path) == ImageFormat::png);
     if (c.outcome == CompareOutcome::pass) {
       r.verdict = Verdict::pass;
       r.message = c.exact ? "golden unchanged (identical)" : "golden unchanged (within tolerance: " + c.message + ")";
       return;
     }
   }
+  // A golden keyed to this renderer takes the new render; otherwise the main one.
+  const std::string target = goldens.front().path;
   auto t0 = Clock::now();
-  fs::create_directories(fs::path(spec.golden).parent_path(), ec);
-  if (!write_image(spec.golden, render, why)) {
+  fs::create_directories(fs::path(target).parent_path(), ec);
+  if (!write_image(target, render, why)) {
     r.verdict = Verdict::error;
     r.message = why;
     return;
   }
   r.phases.write = ms_since(t0);
   r.verdict = Verdict::pass;
-  r.message = "wrote " + spec.golden;
-  r.written.push_back(spec.golden);
-  goldens_.erase(spec.golden);
+  r.message = "wrote " + target;
+  r.written.push_back(target);
+  goldens_.erase(target);
 }
 
 }  // namespace sc

@@ -38,12 +38,19 @@ class CaseRunner {
 
  private:
   bool golden(const std::string& path, Image& out, std::string& error);
-  bool identical_to_known_golden(const CaseSpec& spec, const Image& render, bool is8, Digest& key, bool& have_key);
+  bool identical_to_known_golden(const std::string& golden_path, const Image& render, bool is8, Digest& key,
+                                 bool& have_key);
+  struct Candidate {
+    std::string path;
+    SourcePos pos;
+  };
+  // The goldens that apply on this renderer, most specific first.
+  std::vector<Candidate> candidates(const CaseSpec& spec) const;
   void check(const CaseSpec& spec, const Image& render, CaseResult& r);
   void bless(const CaseSpec& spec, const Image& render, CaseResult& r);
   // --out: the render always; the amplified difference when `failed` is given.
-  void write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed, bool is8,
-                     CaseResult& r);
+  void write_outputs(const CaseSpec& spec, const Image& render, const Comparison* failed,
+                     const std::string& golden_path, CaseResult& r);
 
   struct CachedGolden {
     long long mtime = 0;

@@ -36,3 +36,22 @@ sed -e 's|specular-highlight.png|specular-highlight.exr|' "$TMP/c/specular-highl
 expect_status 0 "$SHADERCHECK" bless "$TMP/c/exr.yaml"
 expect_status 0 "$SHADERCHECK" run "$TMP/c/exr.yaml"
 echo "ok: bless/render behave"
+# Alternate goldens: one keyed to this renderer is used (and is what bless writes);
+# one keyed to another renderer is ignored.
+sed -e 's|specular-highlight.png|alt-main.png|' "$TMP/c/specular-highlight.yaml" >"$TMP/c/alt.yaml"
+cp "$TMP/g/specular-oblique.png" "$TMP/g/alt-main.png"      # a golden that does not match
+cp "$TMP/g/specular-highlight.png" "$TMP/g/alt-llvmpipe.png" # the right image, keyed to llvmpipe
+printf 'alternates:\n  - {file: %s, renderer: llvmpipe}\n  - {file: %s, renderer: no-such-gpu}\n' \
+  "$TMP/g/alt-llvmpipe.png" "$TMP/g/specular-oblique.png" >>"$TMP/c/alt.yaml"
+expect_status 0 "$SHADERCHECK" run "$TMP/c/alt.yaml" --json "$TMP/alt.json"
+grep -q "alt-llvmpipe.png" "$TMP/alt.json" || fail "the keyed alternate was not the golden that matched"
+sed -i 's|renderer: llvmpipe|renderer: no-such-cpu|' "$TMP/c/alt.yaml"
+expect_status 1 "$SHADERCHECK" run "$TMP/c/alt.yaml"
+sed -i 's|renderer: no-such-cpu|renderer: llvmpipe|' "$TMP/c/alt.yaml"
+rm "$TMP/g/alt-llvmpipe.png"
+expect_status 2 "$SHADERCHECK" run "$TMP/c/alt.yaml"
+expect_output "alt-llvmpipe.png"
+expect_status 0 "$SHADERCHECK" bless "$TMP/c/alt.yaml"
+expect_output "wrote $TMP/g/alt-llvmpipe.png"
+cmp "$TMP/g/alt-main.png" "$TMP/g/specular-oblique.png" || fail "bless wrote the main golden instead of the keyed one"
+echo "ok: alternates"

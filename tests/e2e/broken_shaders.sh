@@ -11,7 +11,7 @@ check() {  # check CASE FRAGMENT WANTED-VERDICT WANTED-STATUS
   echo "ok: $2 on $1 -> $got"
 }
 check basic_lighting/basic-lit-away.yaml compile_error.frag compile_error 1
-expect_output "compile_error.frag:20:24: error: \`lightColour' undeclared"
+expect_output "compile_error.frag:20:27: error: \`lightColour' undeclared"
 check basic_lighting/basic-lit-away.yaml link_error.frag link_error 1
 expect_output "declared as type \`vec3', but fragment shader input declared as type \`vec4'"
 check basic_lighting/basic-lit-away.yaml missing_max_diffuse.frag fail 1

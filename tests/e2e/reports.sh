@@ -3,8 +3,10 @@
 source "$(dirname "$0")/lib.sh"
 expect_status 1 "$SHADERCHECK" run "$SOURCE_DIR/cases/specular" --fragment "$E2E/shaders/reflect_sign.frag" \
   --json "$TMP/r.json" --junit "$TMP/r.xml" --out "$TMP/out-dir"
-python3 - "$TMP/r.json" "$TMP/r.xml" <<'PY'
+n=$(find "$SOURCE_DIR/cases/specular" -name '*.yaml' | wc -l)
+python3 - "$TMP/r.json" "$TMP/r.xml" "$n" <<'PY'
 import json, sys, xml.dom.minidom
+n = int(sys.argv[3])
 r = json.load(open(sys.argv[1]))
 assert set(r) == {"cases", "summary"}, r.keys()
 for c in r["cases"]:
@@ -17,11 +19,11 @@ for c in r["cases"]:
     for k in ("failing_pixels", "rmse", "psnr"):
         assert k in m, k
     assert m["failing_pixels"] > m["allowed_failing_pixels"]
-assert r["summary"]["total"] == 2 and r["summary"]["failed"] == 2, r["summary"]
+assert r["summary"]["total"] == n and r["summary"]["failed"] == n, r["summary"]
 doc = xml.dom.minidom.parse(sys.argv[2])
 suite = doc.getElementsByTagName("testsuite")[0]
-assert suite.getAttribute("tests") == "2" and suite.getAttribute("failures") == "2", suite.toxml()[:300]
-assert len(doc.getElementsByTagName("failure")) == 2
+assert suite.getAttribute("tests") == str(n) and suite.getAttribute("failures") == str(n), suite.toxml()[:300]
+assert len(doc.getElementsByTagName("failure")) == n
 PY
 for n in specular-highlight specular-oblique; do
   [ -f "$TMP/out-dir/$n.png" ] || fail "no render for $n"
