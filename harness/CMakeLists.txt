@@ -22,9 +22,7 @@ add_library(sc_cases STATIC
   cases/case_loader.cpp)
 target_link_libraries(sc_cases PUBLIC sc_core PRIVATE yaml-cpp)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lint/CMakeLists.txt)
-  add_subdirectory(lint)
-endif()
+add_subdirectory(lint)
 
 # Matching case values to a program's uniforms needs no GL: kept apart so the
 # linter (--cases) can check bindings without linking a renderer.
@@ -57,15 +55,13 @@ add_library(sc_run STATIC
   run/golden_digests.cpp
   run/worker_pool.cpp
   run/batch.cpp)
-target_link_libraries(sc_run PUBLIC sc_core sc_cases sc_render sc_image sc_report)
+target_link_libraries(sc_run PUBLIC sc_core sc_cases sc_render sc_image sc_report sc_lint)
 
-if(TARGET sc_lint)
 add_executable(shadercheck
   cli/main.cpp
   cli/command_table.cpp
   cli/cmd_lint.cpp)
 target_link_libraries(shadercheck PRIVATE sc_core sc_lint CLI11::CLI11)
-endif()
 
 add_executable(shadercheck-engine
   cli/engine_main.cpp

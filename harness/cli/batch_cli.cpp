@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <set>
 #include <thread>
 
 #include "core/exit_status.h"
@@ -48,8 +49,9 @@ bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
 
 int run_batch_cli(BatchCli& cli, const char* command) {
   cli.options.run.cache_dir = GoldenDigests::default_dir();
+  std::set<std::string> seen;
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
-    if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total);
+    if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total, &seen);
     if (cli.list_written)
       for (const auto& f : r.written) std::cout << "    wrote " << f << "\n";
     std::cout.flush();

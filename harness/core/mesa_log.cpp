@@ -16,6 +16,10 @@ std::vector<std::string> lines_of(const std::string& text) {
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // Mesa ends some link warnings with a line "." and glues the next message to
+    // that dot (".warning: ..."): every message gets its own line.
+    size_t dots = line.find_first_not_of('.');
+    line.erase(0, dots == std::string::npos ? line.size() : dots);
     if (!trim(line).empty()) out.push_back(line);
   }
   return out;
@@ -24,8 +28,10 @@ std::vector<std::string> lines_of(const std::string& text) {
 // Splits "error: text" / "warning: text" into a severity and the text.
 bool take_severity(std::string& rest, Severity& sev) {
   rest = trim(rest);
+  // glcpp says "preprocessor error:" (e.g. "0:2(6): preprocessor error: Unterminated #if").
   for (auto [word, s] : {std::pair<const char*, Severity>{"error:", Severity::error},
-                         {"warning:", Severity::warning}, {"note:", Severity::note}}) {
+                         {"warning:", Severity::warning}, {"note:", Severity::note},
+                         {"preprocessor error:", Severity::error}, {"preprocessor warning:", Severity::warning}}) {
     size_t n = std::strlen(word);
     if (rest.compare(0, n, word) == 0) {
       sev = s;
@@ -37,6 +43,45 @@ bool take_severity(std::string& rest, Severity& sev) {
 }
 
 bool is_ident(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Mesa counts columns in glcpp's output, where every run of white space and
+// comments is one space ("    x = y;" is " x = y;"). Maps such a 1-based column
+// on `line` (1-based) back to the user's text; unchanged when it cannot.
+int source_column(const std::string& source, int line, int column) {
+  if (line <= 0 || column <= 0) return column;
+  size_t start = 0;
+  for (int l = 1; l < line; ++l) {
+    start = source.find('\n', start);
+    if (start == std::string::npos) return column;
+    ++start;
+  }
+  size_t end = source.find('\n', start);
+  const std::string text = source.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; };
+  int out = 0;  // output column (1-based) of the character being looked at
+  for (size_t i = 0; i < text.size();) {
+    bool run = false;
+    while (i < text.size()) {
+      if (space(text[i])) {
+        ++i;
+      } else if (text.compare(i, 2, "/*") == 0) {
+        size_t close = text.find("*/", i + 2);
+        if (close == std::string::npos) return column;  // a comment over several lines: give up
+        i = close + 2;
+      } else if (text.compare(i, 2, "//") == 0) {
+        i = text.size();
+      } else {
+        break;
+      }
+      run = true;
+    }
+    if (run && ++out == column) return static_cast<int>(i < text.size() ? i : i - 1) + 1;
+    if (i >= text.size()) break;
+    if (++out == column) return static_cast<int>(i) + 1;
+    ++i;
+  }
+  return column;
+}
 
 }  // namespace
 
@@ -60,14 +105,15 @@ Diagnostics parse_mesa_compile_log(const std::string& log, const std::string& fi
       if (*end == ':') rest = end + 1;
     }
     Severity sev = Severity::error;
+    // glcpp's own messages count columns in the user's text; the compiler's in glcpp's output.
+    bool preprocessor = trim(rest).compare(0, 13, "preprocessor ") == 0;
     if (!take_severity(rest, sev)) {
       // A continuation line of the previous message.
       if (!out.empty()) out.back().message += " " + trim(raw);
       continue;
     }
-    out.push_back(Diagnostic{file, line, col, sev, rule, rest});
+    out.push_back(Diagnostic{file, line, preprocessor ? col : source_column(source, line, col), sev, rule, rest});
   }
-  (void)source;
   return out;
 }
 
@@ -82,9 +128,13 @@ bool find_declaration(const std::string& source, const std::string& identifier, 
       line_comment = false;
       continue;
     }
-    if (!line_comment && !block_comment && c == '/' && i + 1 < source.size()) {
-      if (source[i + 1] == '/') line_comment = true;
-      if (source[i + 1] == '*') block_comment = true;
+    if (!line_comment && !block_comment && c == '/' && i + 1 < source.size() &&
+        (source[i + 1] == '/' || source[i + 1] == '*')) {
+      // Both characters of the opener: in "/*/" the '*' does not also close the comment.
+      (source[i + 1] == '/' ? line_comment : block_comment) = true;
+      ++i;
+      col += 2;
+      continue;
     } else if (block_comment && c == '*' && i + 1 < source.size() && source[i + 1] == '/') {
       block_comment = false;
       ++i;

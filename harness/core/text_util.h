@@ -18,6 +18,9 @@ bool read_text_file(const std::string& path, std::string& out, std::string* erro
 // sees half a file.
 bool write_file_atomic(const std::string& path, const std::string& data, std::string* error = nullptr);
 
-std::string trim(const std::string& s);  // trims surrounding white space
+std::string trim(const std::string& s);
+
+// `s` with every byte sequence that is not valid UTF-8 replaced by U+FFFD.
+std::string valid_utf8(const std::string& s);  // trims surrounding white space
 
 }  // namespace sc

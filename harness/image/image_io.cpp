@@ -24,7 +24,10 @@ ImageFormat image_format_of(const std::string& path) {
 }
 
 bool read_image(const std::string& path, Image& out, std::string& error) {
-  auto in = OIIO::ImageInput::open(path);
+  // Values go to and from disk as they are: no (un)premultiplying by alpha.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     error = "cannot read image " + path + ": " + OIIO::geterror();
     return false;
@@ -91,6 +94,7 @@ bool write_image(const std::string& path, const Image& img, std::string& error) 
   std::string tmp = path + ".tmp" + std::to_string(::getpid()) + (fmt == ImageFormat::png ? ".png" : ".exr");
   OIIO::ImageSpec spec(img.width, img.height, img.channels,
                        fmt == ImageFormat::png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // store colour as rendered, whatever alpha is
   if (fmt == ImageFormat::exr) {
     spec.attribute("compression", "zip");
     // Without an explicit value OIIO stamps the current time into the file.

@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -259,6 +260,12 @@ class OsmesaRenderer final : public Renderer {
       out.status = ProgramBuild::Status::link_error;
       return out;
     }
+    // Mesa's disk cache skips compiling a program it has seen, and with it the
+    // warnings: keep them only for failed builds (never cached), so a case's output
+    // is the same on every run. The linter reports such findings deterministically.
+    out.diagnostics.erase(std::remove_if(out.diagnostics.begin(), out.diagnostics.end(),
+                                         [](const Diagnostic& d) { return d.severity != Severity::error; }),
+                          out.diagnostics.end());
     Program p;
     p.id = prog;
     GLint count = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "core/text_util.h"
@@ -124,7 +125,9 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
       } else if (a.array_size > 1 && v.name.compare(0, base.size() + 1, base + "[") == 0 && v.name.back() == ']') {
         std::string idx = v.name.substr(base.size() + 1, v.name.size() - base.size() - 2);
         if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) continue;
-        element = std::stoi(idx);
+        // An index too big for an int is out of range too (std::stoi would throw).
+        long long e = std::strtoll(idx.c_str(), nullptr, 10);  // saturates at LLONG_MAX
+        element = e > INT_MAX ? INT_MAX : static_cast<int>(e);
         if (element >= a.array_size) {
           used[i] = true;
           out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, "uniform-type",

@@ -16,13 +16,17 @@ std::string upper(const char* s) {
 
 }  // namespace
 
-void print_case_line(std::ostream& os, const CaseResult& r, int index, int total) {
+void print_case_line(std::ostream& os, const CaseResult& r, int index, int total, std::set<std::string>* seen) {
   char t[32];
   std::snprintf(t, sizeof(t), "%.1f ms", r.time_ms);
   os << upper(verdict_name(r.verdict)) << ": " << r.name << " (" << index << " of " << total << ") [" << t << "]";
   if (r.verdict != Verdict::pass && !r.message.empty()) os << "\n    " << r.message;
   os << "\n";
-  for (const auto& d : r.diagnostics) os << "    " << format(d) << "\n";
+  for (const auto& d : r.diagnostics) {
+    std::string line = format(d);
+    if (seen && d.severity != Severity::error && !seen->insert(line).second) continue;
+    os << "    " << line << "\n";
+  }
 }
 
 void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s) {

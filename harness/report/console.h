@@ -2,13 +2,18 @@
 // then the problems grouped at the end and aligned totals, like LLVM lit.
 #pragma once
 #include <ostream>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "report/case_result.h"
 
 namespace sc {
 
-void print_case_line(std::ostream& os, const CaseResult& r, int index, int total);
+// `seen`, when given, holds warnings and notes already printed in this run: the
+// same lint finding on a pair shared by many cases is printed once.
+void print_case_line(std::ostream& os, const CaseResult& r, int index, int total,
+                     std::set<std::string>* seen = nullptr);
 void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s);
 
 }  // namespace sc

@@ -3,9 +3,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/text_util.h"
+
 namespace sc {
 
-std::string xml_escape(const std::string& s) {
+std::string xml_escape(const std::string& raw) {
+  const std::string s = valid_utf8(raw);  // the document is declared UTF-8
   std::string out;
   for (unsigned char c : s) {
     switch (c) {

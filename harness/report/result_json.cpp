@@ -52,7 +52,10 @@ json to_json(const CaseResult& r) {
 
 }  // namespace
 
-std::string case_result_to_json(const CaseResult& r) { return to_json(r).dump(); }
+// Messages quote shader and case text, which need not be UTF-8: replace what is not.
+std::string case_result_to_json(const CaseResult& r) {
+  return to_json(r).dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 bool case_result_from_json(const std::string& text, CaseResult& out, std::string& error) {
   try {
@@ -113,7 +116,7 @@ std::string run_report_json(const std::vector<CaseResult>& results, const Summar
                   {"failed", s.total - s.counts[static_cast<int>(Verdict::pass)]},
                   {"verdicts", counts},
                   {"time_ms", s.time_ms}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace sc

@@ -3,13 +3,41 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "cases/case_loader.h"
+#include "lint/lint.h"
 
 namespace fs = std::filesystem;
 
 namespace sc {
+namespace {
+
+// Lint findings for each spec, one lint per distinct pair. The compiler's own
+// messages are left out: the renderer's compiler reports those for the case.
+std::vector<Diagnostics> lint_specs(const std::vector<CaseSpec>& specs) {
+  lint::Linter linter;
+  std::map<std::pair<std::string, std::string>, Diagnostics> by_pair;
+  std::vector<Diagnostics> out(specs.size());
+  for (size_t i = 0; i < specs.size(); ++i) {
+    for (const ObjectSpec& o : specs[i].objects) {
+      auto key = std::make_pair(o.shaders.vertex, o.shaders.fragment);
+      auto it = by_pair.find(key);
+      if (it == by_pair.end()) {
+        Diagnostics keep;
+        for (Diagnostic& d : linter.lint_pair(o.shaders.vertex, o.shaders.fragment).diagnostics)
+          if (d.rule != "compile" && d.rule != "link" && d.rule != "io" && d.rule != "stage" && d.rule != "include")
+            keep.push_back(std::move(d));
+        it = by_pair.emplace(key, std::move(keep)).first;
+      }
+      out[i].insert(out[i].end(), it->second.begin(), it->second.end());
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<CaseSpec> load_cases(const std::vector<std::string>& paths, std::vector<CaseResult>& failed,
                                  Diagnostics& problems, std::vector<size_t>* order) {
@@ -91,9 +119,12 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
     r.file = specs[i].file;
     return r;
   };
+  std::vector<Diagnostics> lint_findings =
+      options.lint ? lint_specs(specs) : std::vector<Diagnostics>(specs.size());
   std::vector<CaseResult> results(specs.size());
   run_pool(specs.size(), options.pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     results[i] = std::move(r);
+    results[i].diagnostics.insert(results[i].diagnostics.end(), lint_findings[i].begin(), lint_findings[i].end());
     on_done(results[i], ++finished, total);
   });
 

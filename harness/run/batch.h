@@ -17,6 +17,9 @@ struct BatchOptions {
   std::string vertex_override, fragment_override;
   RunOptions run;
   PoolOptions pool;
+  // Lint each distinct shader pair once (in the parent, before the workers start)
+  // and add its rule findings to every case that draws it.
+  bool lint = false;
 };
 
 struct BatchResult {

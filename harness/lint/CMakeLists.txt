@@ -1,0 +1,36 @@
+# sc_lint: the glslang-based linter (the only user of glslang). GL-free: --mesa loads
+# libOSMesa at run time with dlopen, so nothing here links GL or image libraries.
+add_library(sc_lint STATIC
+  lint.cpp
+  stage.cpp
+  source.cpp
+  compiler.cpp
+  rule.cpp
+  ast_util.cpp
+  rule_registry.cpp
+  suppress.cpp
+  config.cpp
+  output.cpp
+  mesa_check.cpp
+  rules/missing_version.cpp
+  rules/deprecated_builtin.cpp
+  rules/pow_unclamped_base.cpp
+  rules/constant_nan_inf.cpp
+  rules/float_equality.cpp
+  rules/integer_division.cpp
+  rules/loop_unbounded.cpp
+  rules/loop_bound_too_large.cpp
+  rules/read_before_write.cpp
+  rules/unused_uniform.cpp
+  rules/reflect_light_direction.cpp
+  rules/normal_matrix.cpp
+  rules/interface_input_not_written.cpp
+  rules/interface_mismatch.cpp
+  rules/unused_vertex_output.cpp
+  rules/case_uniform_undeclared.cpp
+  rules/case_uniform_unbound.cpp
+  rules/case_value_type.cpp)
+# Headers are included as "lint/..."; harness/ is on sc_core's public include path.
+target_link_libraries(sc_lint
+  PUBLIC sc_core sc_cases sc_binding glslang::glslang
+  PRIVATE glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -1,0 +1,216 @@
+#include "lint/compiler.h"
+
+#include <glslang/MachineIndependent/localintermediate.h>
+#include <glslang/Public/ResourceLimits.h>
+
+#include <cctype>
+
+#include "core/text_util.h"
+#include <mutex>
+#include <sstream>
+
+namespace sc::lint {
+
+namespace {
+
+// The name glslang prints in its log; every location is mapped back through the
+// unit's line map, so the real path never needs to survive glslang's formatting.
+const char* const kLogName = "shader";
+
+EShLanguage to_glslang(Stage s) { return s == Stage::vertex ? EShLangVertex : EShLangFragment; }
+
+// Column of the first whole-word occurrence of `word` on expanded line `line`, or 0.
+int column_of(const std::string& text, int line, const std::string& word) {
+  if (word.empty()) return 0;
+  size_t start = 0;
+  for (int l = 1; l < line; ++l) {
+    start = text.find('\n', start);
+    if (start == std::string::npos) return 0;
+    ++start;
+  }
+  size_t end = text.find('\n', start);
+  std::string s = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t pos = s.find(word); pos != std::string::npos; pos = s.find(word, pos + 1)) {
+    bool left = pos == 0 || !ident(s[pos - 1]) || !ident(word[0]);
+    bool right = pos + word.size() >= s.size() || !ident(s[pos + word.size()]) || !ident(word.back());
+    if (left && right) return static_cast<int>(pos) + 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void ensure_glslang_initialized() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, const std::string& rule) {
+  Diagnostics out;
+  std::istringstream in(log);
+  std::string line;
+  const std::string prefix = std::string(kLogName) + ":";
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    Severity sev;
+    size_t p;
+    if (line.compare(0, 7, "ERROR: ") == 0) { sev = Severity::error; p = 7; }
+    else if (line.compare(0, 9, "WARNING: ") == 0) { sev = Severity::warning; p = 9; }
+    else continue;
+    std::string rest = line.substr(p);
+    if (rest.compare(0, prefix.size(), prefix) != 0) continue;  // summaries: "N compilation errors."
+    rest = rest.substr(prefix.size());
+    size_t colon = rest.find(':');
+    if (colon == std::string::npos) continue;
+    int expanded_line = std::atoi(rest.substr(0, colon).c_str());
+    std::string msg = rest.substr(colon + 1);
+    while (!msg.empty() && msg.front() == ' ') msg.erase(0, 1);
+    // "'token' : message" -> "'token': message", and the token gives the column.
+    std::string token;
+    if (!msg.empty() && msg[0] == '\'') {
+      size_t close = msg.find("' : ");
+      if (close != std::string::npos) {
+        token = msg.substr(1, close - 1);
+        msg = "'" + token + "': " + msg.substr(close + 4);
+      }
+    }
+    if (msg.find("compilation terminated") != std::string::npos) continue;
+    // glslang pads with spaces ("'+':  wrong operand types", "identifier "): tidy them.
+    std::string tidy;
+    for (char c : msg)
+      if (!(c == ' ' && !tidy.empty() && tidy.back() == ' ')) tidy += c;
+    msg = trim(tidy);
+    Origin o = unit.source.origin(expanded_line);
+    int col = column_of(unit.source.text, expanded_line, token);
+    out.push_back(Diagnostic{unit.source.files[o.file], o.line, col, sev, rule, msg});
+  }
+  return out;
+}
+
+void compile_stage(StageUnit& unit) {
+  ensure_glslang_initialized();
+  unit.shader = std::make_unique<glslang::TShader>(to_glslang(unit.stage));
+  const char* text = unit.source.text.c_str();
+  int length = static_cast<int>(unit.source.text.size());
+  const char* name = kLogName;
+  unit.shader->setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  // Without #version the file is checked as 330 core (missing-version reports the
+  // omission); glslang's own default (ES 100) would only add misleading errors.
+  auto messages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
+  unit.parsed = unit.shader->parse(GetDefaultResources(), 330, ECoreProfile, false, false, messages);
+  unit.compiler = parse_glslang_log(unit.shader->getInfoLog(), unit, "compile");
+  if (!unit.parsed && !has_errors(unit.compiler))
+    unit.compiler.push_back(make_error(unit.path, 0, 0, "compile", "glslang rejected the shader"));
+}
+
+std::string gl_type_name(int e) {
+  switch (e) {
+    case 0x1406: return "float";
+    case 0x8B50: return "vec2";
+    case 0x8B51: return "vec3";
+    case 0x8B52: return "vec4";
+    case 0x1404: return "int";
+    case 0x8B53: return "ivec2";
+    case 0x8B54: return "ivec3";
+    case 0x8B55: return "ivec4";
+    case 0x1405: return "uint";
+    case 0x8DC6: return "uvec2";
+    case 0x8DC7: return "uvec3";
+    case 0x8DC8: return "uvec4";
+    case 0x8B56: return "bool";
+    case 0x8B57: return "bvec2";
+    case 0x8B58: return "bvec3";
+    case 0x8B59: return "bvec4";
+    case 0x8B5A: return "mat2";
+    case 0x8B5B: return "mat3";
+    case 0x8B5C: return "mat4";
+    case 0x8B5D: return "sampler1D";
+    case 0x8B5E: return "sampler2D";
+    case 0x8B5F: return "sampler3D";
+    case 0x8B60: return "samplerCube";
+    case 0x8B62: return "sampler2DShadow";
+    default: return "";
+  }
+}
+
+LinkResult link_stages(StageUnit& vs, StageUnit& fs) {
+  LinkResult r;
+  if (!vs.parsed || !fs.parsed) return r;
+  r.program = std::make_unique<glslang::TProgram>();
+  r.program->addShader(vs.shader.get());
+  r.program->addShader(fs.shader.get());
+  auto messages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
+  r.linked = r.program->link(messages);
+  // Link messages have no location: "ERROR: Linking fragment stage: Types must match:"
+  // then indented lines naming the variable. Each goes to the declaration it names.
+  std::istringstream in(r.program->getInfoLog());
+  std::string line;
+  Diagnostic* current = nullptr;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    bool err = line.compare(0, 7, "ERROR: ") == 0, warn = line.compare(0, 9, "WARNING: ") == 0;
+    if (err || warn) {
+      std::string msg = line.substr(err ? 7 : 9);
+      if (msg.find("Linking") != 0) { current = nullptr; continue; }
+      size_t colon = msg.find(": ");
+      std::string stage_word = msg.substr(8, msg.find(' ', 8) - 8);  // "fragment" in "Linking fragment stage"
+      msg = colon == std::string::npos ? msg : msg.substr(colon + 2);
+      const StageUnit& u = stage_word == "vertex" ? vs : fs;
+      r.diagnostics.push_back(Diagnostic{u.path, 0, 0, err ? Severity::error : Severity::warning, "link", msg});
+      current = &r.diagnostics.back();
+      continue;
+    }
+    if (!current || line.empty()) continue;
+    std::string detail = line;
+    while (!detail.empty() && (detail.front() == ' ' || detail.front() == '\t')) detail.erase(0, 1);
+    if (detail.empty()) continue;
+    if (!current->message.empty() && current->message.back() == ':') current->message += " ";
+    else current->message += "; ";
+    current->message += detail;
+    if (current->line == 0) {
+      // The variable is named either first ("FragPos: ...") or last inside quotes
+      // ("fragment stage: \" vec4 Normal\"").
+      std::vector<std::string> names{detail.substr(0, detail.find(':'))};
+      if (detail.compare(0, 7, "Block: ") == 0) names.push_back(trim(detail.substr(7)));
+      size_t q1 = detail.find('"'), q2 = detail.rfind('"');
+      if (q1 != std::string::npos && q2 > q1) {
+        std::string quoted = detail.substr(q1 + 1, q2 - q1 - 1);
+        size_t e = quoted.find_last_not_of(" []0123456789");
+        size_t b = e == std::string::npos ? 0 : quoted.find_last_of(' ', e);
+        if (e != std::string::npos) names.push_back(quoted.substr(b == std::string::npos ? 0 : b + 1, e - (b == std::string::npos ? 0 : b + 1) + 1));
+      }
+      for (const std::string& name : names) {
+        for (StageUnit* u : {&fs, &vs}) {
+          const Declaration* d = find_declaration(u->scan, name, {"in", "out", "uniform", "varying", "attribute"});
+          for (const auto& b : u->scan.declarations)  // "Block: VS_OUT" names a block by its type
+            if (!d && b.is_block && b.type == name) d = &b;
+          if (d) {
+            Origin o = u->source.origin(d->line);
+            current->file = u->source.files[o.file];
+            current->line = o.line;
+            current->column = d->column;
+            break;
+          }
+        }
+        if (current->line) break;
+      }
+    }
+  }
+  if (!r.linked && !has_errors(r.diagnostics))
+    r.diagnostics.push_back(make_error(fs.path, 0, 0, "link", "glslang could not link the pair"));
+  if (!r.linked) return r;
+  r.program->buildReflection(EShReflectionBasicArraySuffix);
+  for (int i = 0; i < r.program->getNumUniformVariables(); ++i) {
+    const glslang::TObjectReflection& u = r.program->getUniform(i);
+    ReflectedUniform ru;
+    ru.name = u.name;
+    ru.type = glsl_type_from_name(gl_type_name(u.glDefineType));
+    if (ru.type.name.empty()) ru.type.name = "unknown";
+    ru.array_size = u.size > 0 ? u.size : 1;
+    r.uniforms.push_back(ru);
+  }
+  return r;
+}
+
+}  // namespace sc::lint

@@ -1,0 +1,75 @@
+// The linter's library API: what `shadercheck lint` and `run` call.
+//
+//   sc::lint::LintOptions opt;               // -I dirs, --mesa, --config, --stage
+//   sc::lint::Linter linter(opt);            // glslang is initialised once per process
+//   LintResult r = linter.lint_pair("shaders/phong.vert", "shaders/phong.frag");
+//   for (const sc::Diagnostic& d : r.diagnostics) ...   // compile, link and rule findings
+//
+// Every finding is an sc::Diagnostic on the user's own file and line (through
+// #include), with a rule id: "compile" / "link" (glslang), "mesa-compile" /
+// "mesa-link" (--mesa), "include", "io", "stage", "config", or a rule's id
+// (`shadercheck lint --list-rules`). Configured severities, disabled rules and
+// NOLINT suppressions are already applied; `suppressed` counts what NOLINT removed.
+// Nothing here prints or exits, and nothing loads GL or image libraries (--mesa
+// dlopens libOSMesa only when asked).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/diagnostic.h"
+#include "lint/stage.h"
+
+namespace sc::lint {
+
+struct LintOptions {
+  std::vector<std::string> include_dirs;  // -I: searched for #include after the including file's folder
+  bool mesa = false;                      // also compile and link through Mesa (libOSMesa.so.8, dlopen)
+  std::string config_path;                // --config FILE; "" = nearest .shadercheck-lint.yaml upward
+  bool find_config = true;                // false: ignore config files unless config_path is given
+  bool stage_override = false;            // --stage: every file is `stage`, whatever its extension
+  Stage stage = Stage::fragment;
+};
+
+struct LintResult {
+  Diagnostics diagnostics;   // sorted by file, line and column; duplicates removed
+  int suppressed = 0;        // findings removed by NOLINT / NOLINTNEXTLINE
+  int files = 0;             // shader (and case) files looked at
+  std::vector<std::string> paths;  // those files, in the order they were linted
+  bool setup_error = false;  // a file could not be read, had no stage, or a config/case file was invalid:
+                             // the CLI exits with ExitStatus::usage
+
+  void merge(LintResult&& other);
+};
+
+class Linter {
+ public:
+  explicit Linter(LintOptions options = {});
+  ~Linter();
+  Linter(const Linter&) = delete;
+  Linter& operator=(const Linter&) = delete;
+
+  // Compiles and links a vertex+fragment pair and runs every rule, the interface rules included.
+  LintResult lint_pair(const std::string& vertex_path, const std::string& fragment_path);
+  // One file alone (stage from its extension unless options.stage_override); no interface rules.
+  LintResult lint_file(const std::string& path);
+  // Files and folders (searched recursively for shader extensions, sorted). A vertex and a
+  // fragment shader with the same stem in one folder are linted as a pair.
+  LintResult lint_paths(const std::vector<std::string>& paths);
+  // Case files or folders (*.yaml/*.yml): lints each case object's shader pair once and
+  // checks the case's uniform values against the pair (the case-* rules).
+  LintResult lint_cases(const std::vector<std::string>& case_paths);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Shorthands for a one-off call (a new Linter each time).
+LintResult lint_pair(const std::string& vertex_path, const std::string& fragment_path, const LintOptions& options = {});
+LintResult lint_paths(const std::vector<std::string>& paths, const LintOptions& options = {});
+
+// True when `ds` has a finding at or above `threshold` (the CLI's --fail-on).
+bool fails(const Diagnostics& ds, Severity threshold);
+
+}  // namespace sc::lint

@@ -1,0 +1,48 @@
+#include "lint/rule_registry.h"
+
+#include "lint/rules/rules.h"
+
+namespace sc::lint {
+
+std::vector<std::unique_ptr<Rule>> make_all_rules() {
+  std::vector<std::unique_ptr<Rule>> r;
+  // Single-stage rules
+  r.push_back(make_missing_version_rule());
+  r.push_back(make_deprecated_builtin_rule());
+  r.push_back(make_pow_unclamped_base_rule());
+  r.push_back(make_constant_nan_inf_rule());
+  r.push_back(make_float_equality_rule());
+  r.push_back(make_integer_division_rule());
+  r.push_back(make_loop_unbounded_rule());
+  r.push_back(make_loop_bound_too_large_rule());
+  r.push_back(make_read_before_write_rule());
+  r.push_back(make_unused_uniform_rule());
+  // Lighting heuristics
+  r.push_back(make_reflect_light_direction_rule());
+  r.push_back(make_normal_matrix_rule());
+  // Vertex/fragment interface (pairs)
+  r.push_back(make_interface_input_not_written_rule());
+  r.push_back(make_interface_mismatch_rule());
+  r.push_back(make_unused_vertex_output_rule());
+  // Case bindings (--cases)
+  r.push_back(make_case_uniform_undeclared_rule());
+  r.push_back(make_case_uniform_unbound_rule());
+  r.push_back(make_case_value_type_rule());
+  return r;
+}
+
+const std::vector<ToolFindingInfo>& tool_finding_ids() {
+  static const std::vector<ToolFindingInfo> ids{
+      {"compile", Severity::error, "glslang compile error or warning"},
+      {"link", Severity::error, "glslang link error"},
+      {"mesa-compile", Severity::error, "Mesa compile error or warning (--mesa)"},
+      {"mesa-link", Severity::error, "Mesa link error or warning (--mesa)"},
+      {"include", Severity::error, "an #include that cannot be found or read"},
+      {"config", Severity::error, "a problem in a lint configuration file"},
+      {"io", Severity::error, "a file that cannot be read"},
+      {"stage", Severity::error, "a file whose shader stage cannot be told from its name"},
+  };
+  return ids;
+}
+
+}  // namespace sc::lint

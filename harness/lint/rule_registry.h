@@ -1,0 +1,24 @@
+// The rules, in one explicit list (rule_registry.cpp). --list-rules, the README
+// table, SARIF's rule metadata and the driver all read this.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lint/rule.h"
+
+namespace sc::lint {
+
+// Every rule, in the order they are listed (and run). Built once per call; cheap.
+std::vector<std::unique_ptr<Rule>> make_all_rules();
+
+// Findings that do not come from a Rule class but carry a stable id too:
+// compile, link, include, mesa-compile, mesa-link, config, io, stage.
+struct ToolFindingInfo {
+  const char* id;
+  Severity severity;
+  const char* doc;
+};
+const std::vector<ToolFindingInfo>& tool_finding_ids();
+
+}  // namespace sc::lint

@@ -1,0 +1,34 @@
+// case-value-type: a case's YAML value does not fit the GLSL type of the uniform it
+// binds (three numbers for a vec4, a scalar for a mat4). The renderer would reject the
+// case at run time; the linter says so before anything is drawn.
+#include "lint/rules/binding_util.h"
+#include "lint/rules/rules.h"
+#include "render/uniform_binder.h"
+
+namespace sc::lint {
+namespace {
+
+class CaseValueType : public Rule {
+ public:
+  const char* id() const override { return "case-value-type"; }
+  Severity default_severity() const override { return Severity::error; }
+  const char* doc() const override { return "--cases: a case's YAML value does not fit the GLSL type of its uniform"; }
+  const char* help() const override {
+    return "The value's shape (a number, a list of N numbers, a list of columns) must match the uniform's GLSL "
+           "type: 3 numbers for a vec3, 4 columns of 4 for a mat4, true/false for a bool.";
+  }
+  void check_bindings(const BindingContext& ctx, Findings& out) const override {
+    for (const UniformValue& v : *ctx.values) {
+      const ReflectedUniform* u = bound_uniform(ctx, v.name);
+      if (!u || u->type.base == GlslBase::other) continue;
+      // A value bound to "weights[0]" by its element name takes one element.
+      int size = u->name == v.name ? 1 : u->array_size;
+      std::string why = value_fit_error(v, u->type, size);
+      if (!why.empty()) out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, "'" + v.name + "': " + why);
+    }
+  }
+};
+
+}  // namespace
+std::unique_ptr<Rule> make_case_value_type_rule() { return std::make_unique<CaseValueType>(); }
+}  // namespace sc::lint

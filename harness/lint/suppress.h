@@ -1,0 +1,21 @@
+// NOLINT suppressions, clang-tidy style:
+//   code;  // NOLINT                  every finding on this line
+//   code;  // NOLINT(rule-a, rule-b)  those rules on this line
+//   // NOLINTNEXTLINE(rule-a)         rule-a on the next line
+// Only rule findings are suppressible; compiler, link and include errors are not.
+#pragma once
+#include <map>
+#include <string>
+
+#include "core/diagnostic.h"
+
+namespace sc::lint {
+
+// True when `source` (the whole file `d` points into) suppresses `d`.
+bool is_suppressed(const Diagnostic& d, const std::string& source);
+
+// Removes suppressed findings from `ds`, reading files as needed (`sources` caches
+// them by path); returns how many were removed.
+int apply_suppressions(Diagnostics& ds, std::map<std::string, std::string>& sources);
+
+}  // namespace sc::lint

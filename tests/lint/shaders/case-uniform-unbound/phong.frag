@@ -1,0 +1,13 @@
+#version 330 core
+in vec3 FragPos;
+in vec3 Normal;
+out vec4 FragColor;
+struct Material { vec3 diffuse; float shininess; };
+uniform Material material; // EXPECT: case-uniform-unbound
+uniform vec3 lightPos;
+uniform vec3 lightColor; // EXPECT: case-uniform-unbound
+void main()
+{
+    float diff = max(dot(normalize(Normal), normalize(lightPos - FragPos)), 0.0);
+    FragColor = vec4(diff * material.diffuse * lightColor + material.shininess * 0.0, 1.0);
+}

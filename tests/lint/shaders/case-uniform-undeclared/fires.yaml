@@ -1,0 +1,10 @@
+name: undeclared
+shaders:
+  vertex: phong.vert
+  fragment: phong.frag
+uniforms:
+  lightPos: [1.2, 1.0, 2.0]
+  objectColour: [1.0, 0.5, 0.31] # EXPECT: case-uniform-undeclared
+  spare: [0.0, 0.0, 0.0] # EXPECT: case-uniform-undeclared
+  objectColor: [1.0, 0.5, 0.31]
+  rimColor: [0.2, 0.2, 0.2] # NOLINT(case-uniform-undeclared)

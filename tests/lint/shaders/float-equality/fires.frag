@@ -1,0 +1,10 @@
+#version 330 core
+in vec3 Normal;
+out vec4 FragColor;
+void main()
+{
+    vec3 c = vec3(0.0);
+    if (Normal.z == 1.0) c = vec3(1.0); // EXPECT: float-equality
+    if (Normal.x != Normal.y) c.g = 0.5; // EXPECT: float-equality
+    FragColor = vec4(c, 1.0);
+}

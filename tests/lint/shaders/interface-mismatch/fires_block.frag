@@ -1,0 +1,10 @@
+#version 330 core
+in VS_OUT {
+    vec3 FragPos;
+    vec3 TexCoord;
+} fs_in; // EXPECT: interface-mismatch
+out vec4 FragColor;
+void main()
+{
+    FragColor = vec4(fs_in.FragPos + fs_in.TexCoord, 1.0);
+}

@@ -1,0 +1,9 @@
+#version 330 core
+out vec4 FragColor;
+uniform float step_;
+void main()
+{
+    float x = 0.0;
+    for (int i = 0; i < 100000; ++i) { x += step_; } // EXPECT: loop-bound-too-large
+    FragColor = vec4(x);
+}

@@ -1,0 +1,4 @@
+# Lint configuration for this folder and below.
+rules:
+  float-equality: off
+  pow-unclamped-base: error

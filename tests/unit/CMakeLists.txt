@@ -1,0 +1,26 @@
+# Unit tests of the harness libraries (GoogleTest). Every test is registered with
+# the prefix "unit." so `ctest -R '^unit\.'` runs exactly these.
+set(SC_UNIT_DEFS SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+function(sc_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE ${SC_UNIT_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+endfunction()
+
+sc_unit_test(unit_case_loader_test case_loader_test.cpp)
+target_link_libraries(unit_case_loader_test PRIVATE sc_cases sc_core GTest::gtest_main)
+
+sc_unit_test(unit_uniform_binder_test uniform_binder_test.cpp)
+target_link_libraries(unit_uniform_binder_test PRIVATE sc_binding sc_cases sc_core GTest::gtest_main)
+
+sc_unit_test(unit_compare_test compare_test.cpp)
+target_link_libraries(unit_compare_test PRIVATE sc_image sc_render sc_binding sc_cases sc_core GTest::gtest_main)
+
+sc_unit_test(unit_report_test report_test.cpp)
+target_link_libraries(unit_report_test PRIVATE sc_report sc_core nlohmann_json::nlohmann_json GTest::gtest_main)
+
+sc_unit_test(unit_mesa_log_test mesa_log_test.cpp)
+target_link_libraries(unit_mesa_log_test PRIVATE sc_render sc_core GTest::gtest_main)

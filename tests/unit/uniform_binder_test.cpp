@@ -1,0 +1,407 @@
+// bind_uniforms as pure data: active uniforms built by hand, values as the case
+// loader makes them. Checks what each uniform gets and every diagnostic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "render/uniform_binder.h"
+#include "test_util.h"
+
+using namespace sc;
+using sc_test::dump;
+
+namespace {
+
+using K = UniformValue::Scalar;
+const char* kCase = "cases/x.yaml";
+const char* kProgram = "shaders/x.frag";
+
+ActiveUniform active(const std::string& name, const std::string& type, int array_size = 1) {
+  return ActiveUniform{name, glsl_type_from_name(type), array_size};
+}
+
+// A value as the loader builds it: numbers are integers when whole unless `kind` says otherwise.
+UniformValue value(const std::string& name, std::vector<double> vals, int outer, int inner = 0, int line = 7,
+                   int column = 5) {
+  UniformValue v;
+  v.name = name;
+  v.values = std::move(vals);
+  for (double x : v.values) v.kinds.push_back(x == static_cast<long long>(x) ? K::integer : K::number);
+  v.outer = outer;
+  v.inner = inner;
+  v.pos = {line, column};
+  v.key_path = "uniforms." + name;
+  return v;
+}
+UniformValue scalar(const std::string& name, double x, int line = 7, int column = 5) {
+  return value(name, {x}, 0, 0, line, column);
+}
+UniformValue vec(const std::string& name, std::vector<double> xs, int line = 7, int column = 5) {
+  int n = static_cast<int>(xs.size());
+  return value(name, std::move(xs), n, 0, line, column);
+}
+UniformValue with_kinds(UniformValue v, std::vector<K> kinds) {
+  v.kinds = std::move(kinds);
+  return v;
+}
+// Columns, each a list of rows.
+UniformValue matrix(const std::string& name, const std::vector<std::vector<double>>& cols, int line = 7,
+                    int column = 5) {
+  std::vector<double> flat;
+  for (const auto& c : cols) flat.insert(flat.end(), c.begin(), c.end());
+  return value(name, flat, static_cast<int>(cols.size()), static_cast<int>(cols[0].size()), line, column);
+}
+
+Binding bind_all(const std::vector<ActiveUniform>& a, const std::vector<UniformValue>& v,
+             const BuiltinUniforms& b = BuiltinUniforms{}) {
+  return bind_uniforms(a, v, b, kCase, kProgram);
+}
+
+const UniformSetting* setting(const Binding& b, const std::string& name) {
+  for (const auto& s : b.settings)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::vector<const Diagnostic*> with_rule(const Binding& b, const std::string& rule) {
+  std::vector<const Diagnostic*> out;
+  for (const auto& d : b.diagnostics)
+    if (d.rule == rule) out.push_back(&d);
+  return out;
+}
+
+// Binds one value to one active uniform and expects no diagnostics and `want`.
+void expect_binds(const std::string& type, const UniformValue& v, const std::vector<double>& want,
+                  int array_size = 1, const std::string& active_name = "u") {
+  SCOPED_TRACE(type + " <- " + v.name);
+  Binding b = bind_all({active(active_name, type, array_size)}, {v});
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  ASSERT_EQ(b.settings.size(), 1u);
+  const UniformSetting& s = b.settings[0];
+  EXPECT_EQ(s.name, active_name);
+  EXPECT_EQ(s.type.name, type);
+  EXPECT_EQ(s.count, array_size);
+  EXPECT_EQ(s.values, want);
+}
+
+// Binding `v` to a `type` uniform gives exactly one uniform-type error at v's
+// position whose message contains `fragment`; the uniform is left at zeros.
+void expect_type_error(const std::string& type, const UniformValue& v, const std::string& fragment,
+                       int array_size = 1, const std::string& active_name = "u") {
+  SCOPED_TRACE(type + " <- " + v.name);
+  Binding b = bind_all({active(active_name, type, array_size)}, {v});
+  auto errs = with_rule(b, "uniform-type");
+  ASSERT_EQ(errs.size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(sc_test::count_severity(b.diagnostics, Severity::error), 1) << dump(b.diagnostics);
+  const Diagnostic& d = *errs[0];
+  EXPECT_EQ(d.severity, Severity::error);
+  EXPECT_EQ(d.file, kCase);
+  EXPECT_EQ(d.line, v.pos.line);
+  EXPECT_EQ(d.column, v.pos.column);
+  EXPECT_EQ(d.message.rfind(v.key_path + ": ", 0), 0u) << d.message;
+  EXPECT_NE(d.message.find(fragment), std::string::npos) << d.message;
+  ASSERT_EQ(b.settings.size(), 1u);
+  EXPECT_TRUE(std::all_of(b.settings[0].values.begin(), b.settings[0].values.end(), [](double x) { return x == 0; }));
+}
+
+// ---------------------------------------------------------------- glsl_type_from_name
+
+TEST(GlslType, FromName) {
+  struct Want {
+    const char* name;
+    GlslBase base;
+    int components, columns;
+  };
+  for (const Want& w : std::vector<Want>{{"float", GlslBase::float_, 1, 1}, {"int", GlslBase::int_, 1, 1},
+                                         {"uint", GlslBase::uint_, 1, 1},   {"bool", GlslBase::bool_, 1, 1},
+                                         {"vec2", GlslBase::float_, 2, 1},  {"vec4", GlslBase::float_, 4, 1},
+                                         {"ivec3", GlslBase::int_, 3, 1},   {"uvec2", GlslBase::uint_, 2, 1},
+                                         {"bvec4", GlslBase::bool_, 4, 1},  {"mat2", GlslBase::float_, 2, 2},
+                                         {"mat3", GlslBase::float_, 3, 3},  {"mat4", GlslBase::float_, 4, 4}}) {
+    GlslType t = glsl_type_from_name(w.name);
+    EXPECT_EQ(t.base, w.base) << w.name;
+    EXPECT_EQ(t.components, w.components) << w.name;
+    EXPECT_EQ(t.columns, w.columns) << w.name;
+    EXPECT_EQ(t.name, w.name);
+  }
+  EXPECT_EQ(glsl_type_from_name("sampler2D").base, GlslBase::other);
+  EXPECT_EQ(glsl_type_from_name("vec5").base, GlslBase::other);
+  EXPECT_EQ(glsl_type_from_name("dvec3").base, GlslBase::other);
+}
+
+// ---------------------------------------------------------------- every supported type
+
+TEST(UniformBinder, Scalars) {
+  expect_binds("float", scalar("u", 0.25), {0.25});
+  expect_binds("float", scalar("u", 3), {3});  // an integer token is fine for a float
+  expect_binds("int", scalar("u", -7), {-7});
+  expect_binds("uint", scalar("u", 4000000000.0), {4000000000.0});
+  expect_binds("bool", with_kinds(scalar("u", 1), {K::boolean}), {1});
+  expect_binds("bool", with_kinds(scalar("u", 0), {K::boolean}), {0});
+  expect_binds("bool", scalar("u", 1), {1});  // 0/1 are accepted for bools
+}
+
+TEST(UniformBinder, FloatVectors) {
+  expect_binds("vec2", vec("u", {0.5, 1}), {0.5, 1});
+  expect_binds("vec3", vec("u", {1, 0.5, 0.31}), {1, 0.5, 0.31});
+  expect_binds("vec4", vec("u", {1, 2, 3, 4}), {1, 2, 3, 4});
+}
+
+TEST(UniformBinder, IntUintBoolVectors) {
+  expect_binds("ivec2", vec("u", {-1, 2}), {-1, 2});
+  expect_binds("ivec3", vec("u", {1, 2, 3}), {1, 2, 3});
+  expect_binds("ivec4", vec("u", {1, 2, 3, -4}), {1, 2, 3, -4});
+  expect_binds("uvec2", vec("u", {0, 2}), {0, 2});
+  expect_binds("uvec3", vec("u", {1, 2, 3}), {1, 2, 3});
+  expect_binds("uvec4", vec("u", {1, 2, 3, 4}), {1, 2, 3, 4});
+  expect_binds("bvec2", with_kinds(vec("u", {1, 0}), {K::boolean, K::boolean}), {1, 0});
+  expect_binds("bvec3", with_kinds(vec("u", {1, 0, 1}), {K::boolean, K::boolean, K::boolean}), {1, 0, 1});
+  expect_binds("bvec4", vec("u", {0, 1, 1, 0}), {0, 1, 1, 0});
+}
+
+TEST(UniformBinder, MatricesKeepColumnOrder) {
+  expect_binds("mat2", matrix("u", {{1, 2}, {3, 4}}), {1, 2, 3, 4});
+  expect_binds("mat3", matrix("u", {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}), {1, 2, 3, 4, 5, 6, 7, 8, 9});
+  expect_binds("mat4", matrix("u", {{1, 2, 3, 4}, {5, 6, 7, 8}, {9, 10, 11, 12}, {13, 14, 15, 16}}),
+               {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16});
+}
+
+TEST(UniformBinder, StructMember) {
+  Binding b = bind_all({active("material.ambient", "vec3"), active("material.shininess", "float")},
+                   {vec("material.ambient", {0.1, 0.2, 0.3}), scalar("material.shininess", 32)});
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  ASSERT_EQ(b.settings.size(), 2u);
+  EXPECT_EQ(b.settings[0].name, "material.ambient");
+  EXPECT_EQ(b.settings[0].values, (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(b.settings[1].name, "material.shininess");
+  EXPECT_EQ(b.settings[1].values, (std::vector<double>{32}));
+}
+
+TEST(UniformBinder, WholeArray) {
+  expect_binds("float", vec("weights", {1, 2, 3}), {1, 2, 3}, 3, "weights[0]");
+  // A whole array of vectors is a list of lists.
+  expect_binds("vec3", matrix("colors", {{1, 0, 0}, {0, 1, 0}}), {1, 0, 0, 0, 1, 0}, 2, "colors[0]");
+}
+
+TEST(UniformBinder, SingleArrayElements) {
+  Binding b = bind_all({active("weights[0]", "float", 3)}, {scalar("weights[1]", 5), scalar("weights[2]", 6)});
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  ASSERT_EQ(b.settings.size(), 1u);
+  EXPECT_EQ(b.settings[0].name, "weights[0]");
+  EXPECT_EQ(b.settings[0].count, 3);
+  EXPECT_EQ(b.settings[0].values, (std::vector<double>{0, 5, 6}));
+
+  // Element 0 by its GL name, and a vector element.
+  expect_binds("float", scalar("weights[0]", 9), {9, 0, 0}, 3, "weights[0]");
+  expect_binds("vec2", vec("offsets[1]", {3, 4}), {0, 0, 3, 4}, 2, "offsets[0]");
+}
+
+TEST(UniformBinder, ArrayOfStructs) {
+  Binding b = bind_all({active("lights[0].position", "vec3"), active("lights[1].position", "vec3"),
+                    active("lights[1].color", "vec3")},
+                   {vec("lights[1].position", {4, 5, 6}), vec("lights[0].position", {1, 2, 3}),
+                    vec("lights[1].color", {1, 1, 1})});
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  ASSERT_EQ(b.settings.size(), 3u);
+  EXPECT_EQ(setting(b, "lights[0].position")->values, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(setting(b, "lights[1].position")->values, (std::vector<double>{4, 5, 6}));
+  EXPECT_EQ(setting(b, "lights[1].color")->values, (std::vector<double>{1, 1, 1}));
+}
+
+// ---------------------------------------------------------------- type mismatches
+
+TEST(UniformBinder, Vec3GivenFourNumbers) {
+  expect_type_error("vec3", vec("u", {1, 2, 3, 4}, 12, 9), "a list of 4 numbers");
+  expect_type_error("vec3", vec("u", {1, 2}, 12, 9), "needs a list of 3 numbers");
+  expect_type_error("vec3", scalar("u", 1), "a single number");
+}
+
+TEST(UniformBinder, IntGivenFraction) { expect_type_error("int", scalar("u", 1.5, 3, 11), "not an integer"); }
+
+TEST(UniformBinder, IntGivenFloatToken) {
+  // 2.0 is written as a floating-point number: not an int.
+  expect_type_error("ivec2", with_kinds(vec("u", {1, 2}), {K::integer, K::number}), "not an integer");
+}
+
+TEST(UniformBinder, IntOutOfRange) { expect_type_error("int", scalar("u", 3e9), "out of range"); }
+
+TEST(UniformBinder, UintGivenNegative) { expect_type_error("uint", scalar("u", -1, 4, 2), ">= 0"); }
+
+TEST(UniformBinder, BoolGivenFraction) { expect_type_error("bool", scalar("u", 0.5), "true/false"); }
+
+TEST(UniformBinder, BoolGivenTwo) { expect_type_error("bvec2", vec("u", {1, 2}), "true/false"); }
+
+TEST(UniformBinder, FloatGivenBool) {
+  expect_type_error("float", with_kinds(scalar("u", 1), {K::boolean}), "true/false");
+  expect_type_error("vec3", with_kinds(vec("u", {1, 0, 1}), {K::number, K::boolean, K::number}), "true/false");
+}
+
+TEST(UniformBinder, Mat4GivenFlatList) {
+  std::vector<double> flat(16, 0.0);
+  expect_type_error("mat4", vec("u", flat, 20, 10), "columns");
+  Binding b = bind_all({active("u", "mat4")}, {vec("u", flat)});
+  ASSERT_FALSE(b.diagnostics.empty());
+  EXPECT_NE(b.diagnostics[0].message.find("list of its columns"), std::string::npos) << b.diagnostics[0].message;
+}
+
+TEST(UniformBinder, Mat3GivenMat4) {
+  expect_type_error("mat3", matrix("u", {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}), "3 columns");
+}
+
+TEST(UniformBinder, WholeArrayOfWrongLength) {
+  expect_type_error("float", vec("weights", {1, 2}), "3", 3, "weights[0]");
+}
+
+TEST(UniformBinder, IndexOutOfRange) {
+  expect_type_error("float", scalar("weights[3]", 1, 9, 3), "out of range", 3, "weights[0]");
+}
+
+TEST(UniformBinder, HugeIndexIsOutOfRangeNotACrash) {
+  // An index with more digits than an int holds (std::stoi used to throw here).
+  expect_type_error("float", scalar("weights[99999999999]", 1, 9, 3), "out of range", 3, "weights[0]");
+}
+
+TEST(UniformBinder, SamplerCannotBeSetFromACase) {
+  EXPECT_NE(value_fit_error(scalar("tex", 0), glsl_type_from_name("sampler2D"), 1).find("cannot be set"),
+            std::string::npos);
+}
+
+TEST(UniformBinder, ValueFitErrorAcceptsWhatFits) {
+  EXPECT_EQ(value_fit_error(vec("u", {1, 2, 3}), glsl_type_from_name("vec3"), 1), "");
+  EXPECT_EQ(value_fit_error(vec("u", {1, 2, 3}), glsl_type_from_name("float"), 3), "");
+  EXPECT_NE(value_fit_error(vec("u", {1, 2, 3}), glsl_type_from_name("float"), 1), "");
+}
+
+// ---------------------------------------------------------------- unused and unbound
+
+TEST(UniformBinder, InactiveValueWarnsWithHint) {
+  Binding b = bind_all({active("objectColor", "vec3")}, {vec("objectColor", {1, 1, 1}), vec("objectColour", {1, 0, 0}, 8, 3)});
+  auto ws = with_rule(b, "unused-binding");
+  ASSERT_EQ(ws.size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(b.diagnostics.size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(ws[0]->severity, Severity::warning);
+  EXPECT_EQ(ws[0]->file, kCase);
+  EXPECT_EQ(ws[0]->line, 8);
+  EXPECT_EQ(ws[0]->column, 3);
+  EXPECT_NE(ws[0]->message.find("'objectColour'"), std::string::npos) << ws[0]->message;
+  EXPECT_NE(ws[0]->message.find(kProgram), std::string::npos) << ws[0]->message;
+  EXPECT_NE(ws[0]->message.find("did you mean 'objectColor'?"), std::string::npos) << ws[0]->message;
+  EXPECT_EQ(setting(b, "objectColor")->values, (std::vector<double>{1, 1, 1}));
+}
+
+TEST(UniformBinder, InactiveValueFarFromEveryNameHasNoHint) {
+  Binding b = bind_all({active("objectColor", "vec3")}, {vec("objectColor", {1, 1, 1}), scalar("zz", 1)});
+  auto ws = with_rule(b, "unused-binding");
+  ASSERT_EQ(ws.size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(ws[0]->message.find("did you mean"), std::string::npos) << ws[0]->message;
+}
+
+TEST(UniformBinder, UnboundUniformWarnsAndIsZero) {
+  Binding b = bind_all({active("lightColor", "vec3"), active("m", "mat3"), active("w[0]", "float", 4)}, {});
+  auto ws = with_rule(b, "unbound-uniform");
+  ASSERT_EQ(ws.size(), 3u) << dump(b.diagnostics);
+  EXPECT_EQ(ws[0]->severity, Severity::warning);
+  EXPECT_NE(ws[0]->message.find("'lightColor' (vec3)"), std::string::npos) << ws[0]->message;
+  EXPECT_NE(ws[0]->message.find(kProgram), std::string::npos) << ws[0]->message;
+  EXPECT_NE(ws[2]->message.find("'w'"), std::string::npos) << ws[2]->message;
+  ASSERT_EQ(b.settings.size(), 3u);
+  EXPECT_EQ(setting(b, "lightColor")->values, (std::vector<double>(3, 0.0)));
+  EXPECT_EQ(setting(b, "m")->values, (std::vector<double>(9, 0.0)));
+  EXPECT_EQ(setting(b, "w[0]")->values, (std::vector<double>(4, 0.0)));
+  EXPECT_EQ(setting(b, "w[0]")->count, 4);
+}
+
+TEST(UniformBinder, BadValueLeavesUniformAtZeroWithoutAnUnboundWarningOnTop) {
+  Binding b = bind_all({active("u", "vec3")}, {vec("u", {1, 2})});
+  EXPECT_EQ(with_rule(b, "uniform-type").size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(with_rule(b, "unused-binding").size(), 0u) << dump(b.diagnostics);
+  EXPECT_EQ(setting(b, "u")->values, (std::vector<double>(3, 0.0)));
+}
+
+// ---------------------------------------------------------------- builtins
+
+BuiltinUniforms some_builtins() {
+  BuiltinUniforms b;
+  for (int i = 0; i < 16; ++i) {
+    b.model[i] = i + 1;
+    b.view[i] = 100 + i;
+    b.projection[i] = 200 + i;
+  }
+  b.view_pos = {0.5, 1.5, 3};
+  return b;
+}
+
+TEST(UniformBinder, BuiltinsFillUnboundUniforms) {
+  BuiltinUniforms bi = some_builtins();
+  Binding b = bind_all({active("model", "mat4"), active("view", "mat4"), active("projection", "mat4"),
+                    active("viewPos", "vec3")},
+                   {}, bi);
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  ASSERT_EQ(b.settings.size(), 4u);
+  EXPECT_EQ(setting(b, "model")->values, std::vector<double>(bi.model.begin(), bi.model.end()));
+  EXPECT_EQ(setting(b, "view")->values, std::vector<double>(bi.view.begin(), bi.view.end()));
+  EXPECT_EQ(setting(b, "projection")->values, std::vector<double>(bi.projection.begin(), bi.projection.end()));
+  EXPECT_EQ(setting(b, "viewPos")->values, (std::vector<double>{0.5, 1.5, 3}));
+}
+
+TEST(UniformBinder, CaseValueOverridesBuiltins) {
+  BuiltinUniforms bi = some_builtins();
+  UniformValue model = matrix("model", {{2, 0, 0, 0}, {0, 2, 0, 0}, {0, 0, 2, 0}, {0, 0, 0, 1}});
+  Binding b = bind_all({active("model", "mat4"), active("viewPos", "vec3")}, {model, vec("viewPos", {9, 8, 7})}, bi);
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  EXPECT_EQ(setting(b, "model")->values, model.values);
+  EXPECT_EQ(setting(b, "viewPos")->values, (std::vector<double>{9, 8, 7}));
+}
+
+TEST(UniformBinder, BuiltinNamesWithOtherTypesAreNotFilled) {
+  // A shader's own `float model` is not the model matrix.
+  Binding b = bind_all({active("model", "float"), active("viewPos", "vec4")}, {}, some_builtins());
+  EXPECT_EQ(with_rule(b, "unbound-uniform").size(), 2u) << dump(b.diagnostics);
+  EXPECT_EQ(setting(b, "model")->values, (std::vector<double>{0}));
+  EXPECT_EQ(setting(b, "viewPos")->values, (std::vector<double>(4, 0.0)));
+}
+
+// ---------------------------------------------------------------- reset-to-known-state
+
+TEST(UniformBinder, EveryActiveUniformGetsExactlyOneSetting) {
+  std::vector<ActiveUniform> act = {
+      active("model", "mat4"),        active("view", "mat4"),      active("projection", "mat4"),
+      active("viewPos", "vec3"),      active("objectColor", "vec3"), active("weights[0]", "float", 3),
+      active("material.ambient", "vec3"), active("lights[1].position", "vec3"), active("count", "int"),
+      active("mask", "uvec2"),        active("flags", "bvec3"),    active("unset", "vec4")};
+  std::vector<UniformValue> vals = {
+      vec("objectColor", {1, 0.5, 0.31}), vec("weights", {1, 2, 3}), scalar("weights[1]", 7),  // whole, then one
+      vec("material.ambient", {0.1, 0.1, 0.1}), vec("lights[1].position", {1, 2, 3}), scalar("count", 2),
+      vec("mask", {1, 2}), vec("flags", {1, 0, 1}), vec("nothere", {1, 2, 3})};
+  Binding b = bind_all(act, vals, some_builtins());
+  ASSERT_EQ(b.settings.size(), act.size()) << dump(b.diagnostics);
+  for (size_t i = 0; i < act.size(); ++i) {
+    EXPECT_EQ(b.settings[i].name, act[i].name);
+    EXPECT_EQ(b.settings[i].type.name, act[i].type.name);
+    EXPECT_EQ(b.settings[i].count, act[i].array_size);
+    EXPECT_EQ(b.settings[i].values.size(), static_cast<size_t>(act[i].array_size * act[i].type.scalar_count()))
+        << act[i].name;
+  }
+  EXPECT_EQ(setting(b, "weights[0]")->values, (std::vector<double>{1, 7, 3}));
+  EXPECT_EQ(setting(b, "unset")->values, (std::vector<double>(4, 0.0)));
+  EXPECT_EQ(with_rule(b, "unbound-uniform").size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(with_rule(b, "unused-binding").size(), 1u) << dump(b.diagnostics);
+  EXPECT_EQ(sc_test::count_severity(b.diagnostics, Severity::error), 0) << dump(b.diagnostics);
+}
+
+TEST(UniformBinder, SameProgramTwiceGetsTheSameSettingsWhateverCameBefore) {
+  // The second case binds nothing: its settings are zeros, not the first case's values.
+  std::vector<ActiveUniform> act = {active("objectColor", "vec3"), active("k", "float")};
+  Binding first = bind_all(act, {vec("objectColor", {1, 1, 1}), scalar("k", 2)});
+  Binding second = bind_all(act, {});
+  Binding fresh = bind_all(act, {});
+  ASSERT_EQ(second.settings.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(second.settings[i].values, fresh.settings[i].values);
+    EXPECT_NE(second.settings[i].values, first.settings[i].values);
+  }
+}
+
+}  // namespace
