@@ -4,8 +4,10 @@
 
 Generates N cases on the shipped specular pair that differ in their uniforms, each
 with its own golden (blessed first), then times `shadercheck run --jobs 1` on 1
-and on N cases, several times, with cold caches (a fresh Mesa shader cache and a
-fresh golden-digest cache) and warm ones. Prints a Markdown
+and on N cases, several times: as a fresh checkout (empty Mesa shader cache and
+digest cache, the goldens' digest sidecar present), with no digests at all (every
+golden decoded and compared pixel by pixel), and warm. The per-phase medians
+printed last come from the final configuration's --json. Prints a Markdown
 table for docs/BENCHMARKS.md and the median per-phase times from --json.
 
 usage: scripts/bench_run.py [--cases 101] [--repeats 7] [--size 256]
@@ -64,14 +66,23 @@ def main():
                        env=dict(os.environ, MESA_SHADER_CACHE_DIR=os.path.join(warm, "mesa")))
         run(tmp, files, warm)  # fills the warm caches
         rows = {}
-        for label in ("cold", "warm"):
+        sidecar = os.path.join(tmp, "g", ".shadercheck-digests")
+        saved = open(sidecar).read()
+        # fresh checkout: caches empty, goldens with the digest sidecar bless wrote;
+        # no digests: caches empty and no sidecar, so every golden is decoded;
+        # warm: Mesa's shader cache and the digest cache filled by an earlier run.
+        for label in ("fresh checkout", "no digests", "warm"):
             one, many = [], []
+            if label == "no digests":
+                os.remove(sidecar)
+            elif not os.path.exists(sidecar):
+                open(sidecar, "w").write(saved)
             for r in range(a.repeats):
                 cache = warm if label == "warm" else os.path.join(tmp, f"cache-cold-{r}")
-                if label == "cold":
+                if label != "warm":
                     shutil.rmtree(cache, ignore_errors=True)
                 one.append(run(tmp, files[:1], cache))
-                if label == "cold":
+                if label != "warm":
                     shutil.rmtree(cache, ignore_errors=True)
                 many.append(run(tmp, files, cache, os.path.join(tmp, "r.json")))
             rows[label] = (statistics.median(one), statistics.median(many))
@@ -81,7 +92,7 @@ def main():
         first = phases[0]["phases_ms"]
         print(f"machine: {platform.machine()}, {os.cpu_count()} cores; {platform.platform()}")
         print(f"{a.cases} cases on one shader pair, {a.size}x{a.size}, --jobs 1, median of {a.repeats} runs\n")
-        print("| caches (Mesa shaders, golden digests) | 1 case (ms) | %d cases (ms) | per additional case (ms) |" % a.cases)
+        print("| caches | 1 case (ms) | %d cases (ms) | per additional case (ms) |" % a.cases)
         print("|---|---|---|---|")
         for label, (o, m) in rows.items():
             print(f"| {label} | {o:.1f} | {m:.1f} | {(m - o) / (a.cases - 1):.2f} |")

@@ -59,6 +59,8 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   for (const auto& d : batch.problems) std::cerr << format(d) << "\n";
   if (has_errors(batch.problems)) return to_int(ExitStatus::usage);
 
+  if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
+    for (const auto& f : refresh_digest_sidecars(batch.goldens)) std::cout << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);
   print_summary(std::cout, batch.results, summary);
   bool report_failed = false;

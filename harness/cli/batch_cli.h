@@ -14,6 +14,7 @@ struct BatchCli {
   std::string json_path, junit_path;
   bool quiet = false;
   bool list_written = false;  // bless: name every golden written
+  bool refresh_digests = false;  // bless: rewrite the goldens' digest sidecars afterwards
 };
 
 // Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, -q.

@@ -15,6 +15,7 @@ int cmd_bless(int argc, char** argv) {
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.run.mode = RunMode::bless;
   cli.list_written = true;
+  cli.refresh_digests = true;
   return run_batch_cli(cli, "bless");
 }
 

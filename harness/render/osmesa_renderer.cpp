@@ -156,15 +156,18 @@ class OsmesaRenderer final : public Renderer {
       return out;
     }
     auto t1 = std::chrono::steady_clock::now();
-    std::vector<float> rows(static_cast<size_t>(frame.width) * frame.height * 4);
+    out.image.width = frame.width;
+    out.image.height = frame.height;
+    out.image.channels = 4;
+    out.image.pixels.resize(static_cast<size_t>(frame.width) * frame.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, rows.data());
-    // GL's first row is the bottom one; images are stored top row first.
-    out.image = Image(frame.width, frame.height, 4);
+    glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, out.image.pixels.data());
+    // GL's first row is the bottom one; images are stored top row first. Flipped in
+    // place: a second 1 MB buffer per case costs more than the read itself.
     const size_t stride = static_cast<size_t>(frame.width) * 4;
-    for (int y = 0; y < frame.height; ++y)
-      std::copy(rows.begin() + (frame.height - 1 - y) * stride, rows.begin() + (frame.height - y) * stride,
-                out.image.pixels.begin() + y * stride);
+    float* px = out.image.pixels.data();
+    for (int y = 0; y < frame.height / 2; ++y)
+      std::swap_ranges(px + y * stride, px + (y + 1) * stride, px + (frame.height - 1 - y) * stride);
     out.readback_ms = ms_since(t1);
     out.ok = true;
     return out;

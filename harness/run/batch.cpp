@@ -86,6 +86,10 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
     if (!options.fragment_override.empty()) s.objects[0].shaders.fragment = options.fragment_override;
   }
 
+  for (const CaseSpec& s : specs) {
+    if (!s.golden.empty()) out.goldens.push_back(s.golden);
+    for (const auto& a : s.alternates) out.goldens.push_back(a.path);
+  }
   const int total = static_cast<int>(specs.size() + failed.size());
   int finished = 0;
   for (const CaseResult& r : failed) on_done(r, ++finished, total);

@@ -25,6 +25,7 @@ struct BatchOptions {
 struct BatchResult {
   std::vector<CaseResult> results;  // input order; case files that failed to load are `error` results
   Diagnostics problems;             // usage-level problems (missing paths, override files)
+  std::vector<std::string> goldens; // every golden the loaded cases name (main and alternates)
   double wall_ms = 0;
 };
 

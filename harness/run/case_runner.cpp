@@ -255,7 +255,7 @@ bool CaseRunner::identical_to_known_golden(const std::string& golden_path, const
                                            Digest& key, bool& have_key) {
   have_key = digests_.file_key(golden_path, key);
   GoldenFacts facts;
-  if (!have_key || !digests_.lookup(key, facts)) return false;
+  if (!have_key || !digests_.lookup(key, golden_path, facts)) return false;
   if (facts.constant || facts.width != render.width || facts.height != render.height ||
       facts.channels != render.channels)
     return false;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/text_util.h"
+#include "image/compare.h"
 #include "image/image_io.h"
 
 namespace fs = std::filesystem;
@@ -34,7 +35,44 @@ bool GoldenDigests::file_key(const std::string& golden_path, Digest& key) const 
   return true;
 }
 
-bool GoldenDigests::lookup(const Digest& key, GoldenFacts& out) {
+namespace {
+
+std::string facts_line(const GoldenFacts& f) {
+  std::ostringstream os;
+  os << f.pixels.hex() << ' ' << f.width << ' ' << f.height << ' ' << f.channels << ' ' << (f.constant ? 1 : 0);
+  return os.str();
+}
+
+bool parse_facts(std::istream& in, GoldenFacts& f) {
+  std::string pixels;
+  int constant = 0;
+  if (!(in >> pixels >> f.width >> f.height >> f.channels >> constant) || !Digest::from_hex(pixels, f.pixels))
+    return false;
+  f.constant = constant != 0;
+  return true;
+}
+
+}  // namespace
+
+void GoldenDigests::load_sidecar(const std::string& folder) {
+  if (sidecars_loaded_[folder]) return;
+  sidecars_loaded_[folder] = true;
+  std::string text;
+  if (!read_text_file((fs::path(folder) / kDigestSidecar).string(), text)) return;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string version, key_hex;
+    Digest key;
+    GoldenFacts f;
+    if (ls >> version >> key_hex && version == "v1" && Digest::from_hex(key_hex, key) && parse_facts(ls, f))
+      memory_.emplace(std::make_pair(key.a, key.b), f);
+  }
+}
+
+bool GoldenDigests::lookup(const Digest& key, const std::string& golden_path, GoldenFacts& out) {
+  load_sidecar(fs::path(golden_path).parent_path().string());
   auto it = memory_.find({key.a, key.b});
   if (it != memory_.end()) {
     out = it->second;
@@ -44,13 +82,10 @@ bool GoldenDigests::lookup(const Digest& key, GoldenFacts& out) {
   std::string text;
   if (!read_text_file(dir_ + "/" + key.hex(), text)) return false;
   std::istringstream in(text);
-  std::string version, pixels;
+  std::string version;
   GoldenFacts f;
-  int constant = 0;
-  if (!(in >> version >> pixels >> f.width >> f.height >> f.channels >> constant) || version != "v1" ||
-      !Digest::from_hex(pixels, f.pixels))
+  if (!(in >> version) || version != "v1" || !parse_facts(in, f))
     return false;  // unreadable entries are ignored, and rewritten on the next store
-  f.constant = constant != 0;
   memory_[{key.a, key.b}] = f;
   out = f;
   return true;
@@ -61,10 +96,7 @@ void GoldenDigests::store(const Digest& key, const GoldenFacts& f) {
   if (dir_.empty()) return;
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  std::ostringstream os;
-  os << "v1 " << f.pixels.hex() << ' ' << f.width << ' ' << f.height << ' ' << f.channels << ' '
-     << (f.constant ? 1 : 0) << '\n';
-  write_file_atomic(dir_ + "/" + key.hex(), os.str());  // a cache: failure to write is not an error
+  write_file_atomic(dir_ + "/" + key.hex(), "v1 " + facts_line(f) + "\n");  // a cache: failing to write is fine
 }
 
 Digest pixel_digest(const Image& img, bool as_8bit) {
@@ -83,6 +115,44 @@ Digest pixel_digest(const Image& img, bool as_8bit) {
     h.update(img.pixels.data(), img.pixels.size() * sizeof(float));
   }
   return h.finish();
+}
+
+}  // namespace sc
+
+namespace sc {
+
+std::vector<std::string> refresh_digest_sidecars(const std::vector<std::string>& goldens) {
+  std::map<std::string, bool> folders;
+  for (const auto& g : goldens) folders[fs::path(g).parent_path().string()] = true;
+  std::vector<std::string> written;
+  GoldenDigests keys("");
+  for (const auto& [folder, unused] : folders) {
+    std::vector<std::string> images;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
+      ImageFormat f = image_format_of(e.path().string());
+      if (e.is_regular_file(ec) && f != ImageFormat::unknown) images.push_back(e.path().string());
+    }
+    std::sort(images.begin(), images.end());
+    std::ostringstream os;
+    os << "# shadercheck: digests of the decoded pixels of the goldens in this folder, keyed by a digest\n"
+          "# of each file's bytes, so a render identical to its golden passes without decoding it.\n"
+          "# Written by `shadercheck bless`; safe to delete (then every golden is decoded).\n";
+    for (const auto& path : images) {
+      Digest key;
+      Image img;
+      std::string why;
+      if (!keys.file_key(path, key) || !read_image(path, img, why)) continue;
+      bool is8 = image_format_of(path) == ImageFormat::png;
+      GoldenFacts f{pixel_digest(img, is8), img.width, img.height, img.channels, is_constant(img)};
+      os << "v1 " << key.hex() << ' ' << facts_line(f) << ' ' << fs::path(path).filename().string() << "\n";
+    }
+    std::string target = (fs::path(folder) / kDigestSidecar).string();
+    std::string old;
+    read_text_file(target, old);
+    if (old != os.str() && write_file_atomic(target, os.str())) written.push_back(target);
+  }
+  return written;
 }
 
 }  // namespace sc

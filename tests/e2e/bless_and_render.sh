@@ -55,3 +55,12 @@ expect_status 0 "$SHADERCHECK" bless "$TMP/c/alt.yaml"
 expect_output "wrote $TMP/g/alt-llvmpipe.png"
 cmp "$TMP/g/alt-main.png" "$TMP/g/specular-oblique.png" || fail "bless wrote the main golden instead of the keyed one"
 echo "ok: alternates"
+# Digests: bless writes the sidecar beside the goldens; a golden replaced by other
+# pixels is never vouched for by a stale entry (the key is the file's content).
+[ -f "$TMP/g/.shadercheck-digests" ] || fail "bless wrote no digest sidecar"
+grep -q "specular-highlight.png" "$TMP/g/.shadercheck-digests" || fail "sidecar lacks a golden"
+SHADERCHECK_CACHE_DIR=off expect_status 0 "$SHADERCHECK" run "$TMP/c/specular-highlight.yaml"
+cp "$TMP/g/specular-oblique.png" "$TMP/g/specular-highlight.png"
+SHADERCHECK_CACHE_DIR=off expect_status 1 "$SHADERCHECK" run "$TMP/c/specular-highlight.yaml"
+expect_status 1 "$SHADERCHECK" run "$TMP/c/specular-highlight.yaml"
+echo "ok: digest sidecar"
