@@ -21,6 +21,11 @@ bool write_file_atomic(const std::string& path, const std::string& data, std::st
 std::string trim(const std::string& s);
 
 // `s` with every byte sequence that is not valid UTF-8 replaced by U+FFFD.
-std::string valid_utf8(const std::string& s);  // trims surrounding white space
+std::string valid_utf8(const std::string& s);
+
+// Text for an XML attribute or element of a UTF-8 document: markup characters as
+// entities, line breaks and tabs as character references, other control
+// characters (which XML 1.0 forbids) as '?', invalid UTF-8 as U+FFFD.
+std::string xml_escape(const std::string& s);  // trims surrounding white space
 
 }  // namespace sc

@@ -245,23 +245,6 @@ std::string format_github(const LintResult& r, const ReportOptions& o) {
   return out;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r') out += ' ';
-        else out += c;
-    }
-  }
-  return out;
-}
-
 std::string format_junit(const LintResult& r, const ReportOptions& o) {
   // One testcase per file; a diagnostic belongs to the file it points at, and a
   // finding in an included file to that file's own testcase.

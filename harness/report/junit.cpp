@@ -7,28 +7,6 @@
 
 namespace sc {
 
-std::string xml_escape(const std::string& raw) {
-  const std::string s = valid_utf8(raw);  // the document is declared UTF-8
-  std::string out;
-  for (unsigned char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\t': out += "&#9;"; break;
-      case '\r': out += "&#13;"; break;
-      default:
-        // XML 1.0 forbids other control characters even as references.
-        if (c < 0x20) out += '?';
-        else out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
-
 namespace {
 
 bool is_failure(Verdict v) { return v == Verdict::fail || v == Verdict::nonfinite; }

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "core/text_util.h"  // xml_escape
 #include "report/case_result.h"
 
 namespace sc {
 
-std::string xml_escape(const std::string& s);
 std::string run_report_junit(const std::vector<CaseResult>& results, const Summary& summary,
                              const std::string& suite_name = "shadercheck");
 
