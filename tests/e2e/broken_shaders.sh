@@ -19,6 +19,11 @@ check specular/specular-highlight.yaml reflect_sign.frag fail 1
 check specular/specular-oblique.yaml reflect_sign.frag fail 1
 check specular/specular-oblique.yaml pow_no_max.frag nonfinite 1
 expect_output "NaN or Inf"
+# run prints the pair's lint findings, on the submission's own line.
+expect_output "pow_no_max.frag:26:18: warning: pow() base may be negative"
+expect_output "[pow-unclamped-base]"
+expect_status 1 "$SHADERCHECK" run "$C/specular/specular-oblique.yaml" --fragment "$S/pow_no_max.frag" --no-lint
+grep -q "pow-unclamped-base" "$TMP/out" && fail "--no-lint still linted"
 check materials/materials-gold.yaml hardcoded_shininess.frag fail 1
 check materials/materials-emerald-away.yaml hardcoded_shininess.frag fail 1
 # The reference shader itself, given explicitly, still passes.
