@@ -1,7 +1,9 @@
 description: >
   A rotated and non-uniformly scaled cube: catches normals not transformed by the
-  normal matrix (Normal = aNormal, or mat3(model) under non-uniform scale) and
-  FragPos computed without the model matrix, none of which shows with an identity model.
+  model at all (Normal = aNormal) and FragPos computed without the model matrix,
+  neither of which shows with an identity model. (mat3(model) in place of the
+  normal matrix cannot show on a cube: its face normals keep their direction after
+  normalize; see docs/ACCURACY.md.)
 shaders: {vertex: ../../shaders/basic_lighting.vert, fragment: ../../shaders/basic_lighting.frag}
 camera: {position: [1.5, 2.0, 3.0]}
 model: {rotate: {axis: [1, 1, 0], degrees: 35}, scale: [1.4, 0.7, 1.0]}

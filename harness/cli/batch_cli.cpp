@@ -1,5 +1,6 @@
 #include "cli/batch_cli.h"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <iostream>
@@ -47,6 +48,40 @@ bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
   return false;
 }
 
+namespace {
+
+// Re-renders every case on another Gallium driver (e.g. softpipe, which has no
+// 65535-iteration loop cap and no JIT) and marks each case whose verdict differs:
+// a warning on the case, and the case no longer passes. The parent holds no GL
+// context, so the workers forked for the second pass pick the driver up.
+void cross_check(const BatchCli& cli, BatchResult& batch) {
+  BatchOptions second = cli.options;
+  second.lint = false;
+  second.run.out_dir.clear();
+  second.pool.timeout_s *= 30;  // softpipe draws 20-30x slower than llvmpipe
+  ::setenv("GALLIUM_DRIVER", cli.cross_check.c_str(), 1);
+  BatchResult other = run_batch(second, [](const CaseResult&, int, int) {});
+  int flips = 0;
+  for (size_t i = 0; i < batch.results.size() && i < other.results.size(); ++i) {
+    CaseResult& a = batch.results[i];
+    const CaseResult& b = other.results[i];
+    if (a.verdict == b.verdict) continue;
+    ++flips;
+    std::string msg = "cross-check: " + std::string(verdict_name(a.verdict)) + " here but " +
+                      verdict_name(b.verdict) + " on " + cli.cross_check + " (" + b.message + ")";
+    a.diagnostics.push_back(make_warning(a.file, 0, 0, "cross-check", msg));
+    std::cout << "CROSS-CHECK: " << a.name << ": " << msg << "\n";
+    if (a.verdict == Verdict::pass) {
+      a.verdict = Verdict::fail;
+      a.message = msg;
+    }
+  }
+  std::cout << "cross-check on " << cli.cross_check << ": " << flips << " of " << batch.results.size()
+            << " verdicts differ\n";
+}
+
+}  // namespace
+
 int run_batch_cli(BatchCli& cli, const char* command) {
   cli.options.run.cache_dir = GoldenDigests::default_dir();
   std::set<std::string> seen;
@@ -59,6 +94,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   for (const auto& d : batch.problems) std::cerr << format(d) << "\n";
   if (has_errors(batch.problems)) return to_int(ExitStatus::usage);
 
+  if (!cli.cross_check.empty()) cross_check(cli, batch);
   if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
     for (const auto& f : refresh_digest_sidecars(batch.goldens)) std::cout << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);

@@ -15,6 +15,7 @@ struct BatchCli {
   bool quiet = false;
   bool list_written = false;  // bless: name every golden written
   bool refresh_digests = false;  // bless: rewrite the goldens' digest sidecars afterwards
+  std::string cross_check;       // run: re-render every case on this Gallium driver and compare verdicts
 };
 
 // Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, -q.

@@ -10,6 +10,9 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--out", cli.options.run.out_dir,
                  "write each render (NAME.png/.exr) and, for cases that fail, an amplified difference "
                  "image (NAME.diff.png) into DIR");
+  app.add_option("--cross-check", cli.cross_check,
+                 "re-render every case on this Gallium driver (softpipe: no loop cap, no JIT) and fail the "
+                 "cases whose verdict differs");
   bool no_lint = false;
   app.add_flag("--no-lint", no_lint, "do not lint the cases' shaders (lint findings are reported, never change a verdict)");
   app.footer(

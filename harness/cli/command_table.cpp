@@ -8,6 +8,9 @@ const CommandInfo kCommands[] = {
     {"run", "render cases and compare them with their golden images", true},
     {"bless", "write golden images where they are missing or differ", true},
     {"render", "render one case to an image file", true},
+    {"verify-golden", "check golden images against an independent CPU reference", true},
+    {"mutate", "mutation score of a case suite: mutants of its reference shaders", true},
+    {"sweep", "speed against accuracy over image sizes and comparators", true},
     {"lint", "check GLSL shaders with glslang and lighting-aware rules", false},
 };
 const int kCommandCount = sizeof(kCommands) / sizeof(kCommands[0]);
@@ -25,7 +28,7 @@ std::string top_level_help(const char* program) {
      << "       " << program << " COMMAND --help\n\ncommands:\n";
   for (int i = 0; i < kCommandCount; ++i) {
     std::string name = kCommands[i].name;
-    os << "  " << name << std::string(10 - name.size(), ' ') << kCommands[i].summary << "\n";
+    os << "  " << name << std::string(name.size() < 14 ? 14 - name.size() : 1, ' ') << kCommands[i].summary << "\n";
   }
   os << "\nexit status:\n"
      << "  0  every case passed (lint: nothing at or above --fail-on)\n"

@@ -1,0 +1,72 @@
+#include "accuracy/golden_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sc {
+
+long edge_budget(long edge_pixels) { return std::max(4L, static_cast<long>(std::ceil(edge_pixels * 0.01))); }
+
+GoldenCheck check_golden(const ReferenceImage& ref, const Image& golden, bool golden_is_8bit) {
+  GoldenCheck r;
+  if (!ref.ok) {
+    r.outcome = GoldenCheck::Outcome::no_reference;
+    r.message = ref.error;
+    return r;
+  }
+  if (golden.width != ref.width || golden.height != ref.height || golden.channels < 3) {
+    r.outcome = GoldenCheck::Outcome::error;
+    std::ostringstream os;
+    os << "golden is " << golden.width << "x" << golden.height << "x" << golden.channels << ", the case renders "
+       << ref.width << "x" << ref.height << " RGBA";
+    r.message = os.str();
+    return r;
+  }
+  const int channels = std::min(golden.channels, 4);
+  for (int y = 0; y < ref.height; ++y) {
+    for (int x = 0; x < ref.width; ++x) {
+      const bool edge = near_surface_change(ref, x, y, 1);
+      double worst = 0;
+      int worst_c = 0;
+      for (int c = 0; c < channels; ++c) {
+        double want = ref.rgba[(static_cast<size_t>(y) * ref.width + x) * 4 + c];
+        // A PNG holds the clamped render; an EXR holds it as it was.
+        if (golden_is_8bit) want = std::clamp(want, 0.0, 1.0);
+        const float got = golden.at(x, y, c);
+        double d = std::isfinite(got) ? std::fabs(got - want) : std::numeric_limits<double>::infinity();
+        if (d > worst) worst = d, worst_c = c;
+      }
+      const bool differs = worst > kInteriorTolerance;
+      if (edge) {
+        ++r.edge_pixels;
+        r.edge_differing += differs;
+        continue;
+      }
+      ++r.interior_pixels;
+      r.interior_failing += differs;
+      if (worst > r.interior_max_error) r.interior_max_error = worst, r.max_x = x, r.max_y = y, r.max_channel = worst_c;
+    }
+  }
+  r.edge_allowed = edge_budget(r.edge_pixels);
+  const bool ok = r.interior_failing == 0 && r.edge_differing <= r.edge_allowed;
+  r.outcome = ok ? GoldenCheck::Outcome::pass : GoldenCheck::Outcome::fail;
+  std::ostringstream os;
+  os.precision(3);
+  os << "interior max error " << r.interior_max_error * 255.0 << "/255";
+  if (r.max_x >= 0) os << " at (" << r.max_x << ", " << r.max_y << ") channel " << r.max_channel;
+  os << ", " << r.interior_failing << " of " << r.interior_pixels << " interior pixels above " << kInteriorTolerance * 255.0
+     << "/255; " << r.edge_differing << " of " << r.edge_pixels << " edge pixels differ (allowed " << r.edge_allowed << ")";
+  r.message = os.str();
+  return r;
+}
+
+Image reference_as_image(const ReferenceImage& ref) {
+  Image img(ref.width, ref.height, 4);
+  for (size_t i = 0; i < ref.rgba.size(); ++i)
+    img.pixels[i] = static_cast<float>(std::round(std::clamp(ref.rgba[i], 0.0, 1.0) * 255.0) / 255.0);
+  return img;
+}
+
+}  // namespace sc

@@ -1,0 +1,54 @@
+// Mutation testing of a case suite: mutants of every shader the cases use, each
+// run on every case that uses that shader, scored as killed / observable.
+//   killed        some case does not pass (fail, nonfinite, timeout, crash);
+//   survived      some render differs from the reference shaders' render, yet every case passes;
+//   unobservable  every render equals the reference's after the golden's 8-bit
+//                 quantisation: no case of this suite can see the edit (not counted);
+//   invalid       the mutant does not compile or link (not counted).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "accuracy/mutator.h"
+#include "cases/case_spec.h"
+#include "core/diagnostic.h"
+#include "run/worker_pool.h"
+
+namespace sc {
+
+struct MutantResult {
+  enum class Status { killed, survived, unobservable, invalid };
+  Status status = Status::invalid;
+  std::string shader;                 // the reference shader file the mutant edits
+  Mutant mutant;
+  std::vector<std::string> killed_by;  // "case: verdict"
+  std::vector<std::string> differs_in; // cases whose render differs from the reference's
+  std::string hint;                    // for survivors and unobservable mutants
+};
+
+const char* mutant_status_name(MutantResult::Status s);
+
+struct MutationReport {
+  std::vector<MutantResult> mutants;
+  int killed = 0, survived = 0, unobservable = 0, invalid = 0;
+  double score() const { return killed + survived ? 100.0 * killed / (killed + survived) : 100.0; }
+  std::vector<std::string> reference_failures;  // cases the reference shaders themselves do not pass
+  Diagnostics problems;
+  double wall_ms = 0;
+};
+
+struct MutationOptions {
+  PoolOptions pool;
+  std::vector<std::string> only;  // limit to these shader files (file names or paths); empty = all
+};
+
+// The mutants of each shader the specs use: (shader path, mutant), in path order.
+std::vector<std::pair<std::string, Mutant>> suite_mutants(const std::vector<CaseSpec>& specs,
+                                                          const std::vector<std::string>& only, Diagnostics& problems);
+
+MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOptions& options);
+
+// What would expose an unobservable or surviving mutant (docs/ACCURACY.md).
+std::string mutant_hint(const Mutant& m, bool unobservable);
+
+}  // namespace sc

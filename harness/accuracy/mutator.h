@@ -1,0 +1,30 @@
+// Mutants of a shader's text: the mistakes students make, one edit each, found
+// on tokens (comments and spacing are kept, so line:col stay meaningful).
+// Operators (stable ids, docs/ACCURACY.md):
+//   drop-call      max/min/clamp/normalize/transpose/inverse(x, ...) -> (x)
+//   negate-arg     reflect(-l, n) -> reflect(l, n), reflect(l, n) -> reflect(-l, n)
+//   swap-args      reflect(a, b) -> reflect(b, a)
+//   swap-uniform   a uniform (or struct member) for another of the same type
+//                  (material.diffuse for material.ambient, lightPos for viewPos)
+//   swap-direction a direction vector for another (lightDir for viewDir, norm ...)
+//   drop-term      one term of a sum left out (a + b + c -> a + c)
+//   scale-literal  a float literal scaled by 1.1 or 0.9
+//   swap-sub       a - b -> b - a
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sc {
+
+struct Mutant {
+  std::string op;          // operator id, as above
+  int line = 0, column = 0;  // 1-based, of the edit in the original text
+  std::string before, after;  // the edited text, for the report
+  std::string context;     // the original source line of the edit, trimmed (for hints)
+  std::string text;        // the whole mutated shader
+};
+
+// Every distinct mutant of `source` (none equal to it or to each other), in text order.
+std::vector<Mutant> make_mutants(const std::string& source);
+
+}  // namespace sc

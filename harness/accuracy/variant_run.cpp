@@ -1,0 +1,188 @@
+#include "accuracy/variant_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "accuracy/case_render.h"
+#include "accuracy/comparators.h"
+#include "image/compare.h"
+#include "image/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace sc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+struct Reference {
+  CaseRender render;
+  Image quantised;
+  std::vector<Image> goldens;  // what the job compares with: the case passes if any passes
+  Tolerance tolerance;
+  bool golden_is_8bit = true;
+  double golden_ms = 0;  // decoding that golden from a PNG file
+  std::string error;
+};
+
+bool same_pixels(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+}
+
+struct WorkerState {
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<CaseRenderer> cases;
+  std::string error;
+  std::map<std::pair<size_t, int>, Reference> references;
+  int last_size = -1;
+  std::set<std::pair<int, int>> warmed;  // (variant, size) drawn once already in this worker
+};
+
+Reference make_reference(CaseRenderer& cr, const Renderer& renderer, const CaseSpec& spec, bool from_reference,
+                         size_t case_index) {
+  Reference ref;
+  ref.render = cr.render(spec);
+  if (ref.render.verdict != Verdict::pass) {
+    ref.error = "the reference shaders do not render: " + ref.render.message;
+    return ref;
+  }
+  ref.quantised = quantize_8bit(ref.render.image);
+  ref.tolerance = spec.tolerance;
+  std::string why;
+  if (from_reference) {
+    // Time a PNG golden's decode at this size, as `run` pays it per case.
+    std::string tmp = (fs::temp_directory_path() /
+                       ("sc-sweep-" + std::to_string(::getpid()) + "-" + std::to_string(case_index) + ".png"))
+                          .string();
+    if (!write_image(tmp, ref.render.image, why)) {
+      ref.error = why;
+      return ref;
+    }
+    auto t0 = Clock::now();
+    ref.goldens.emplace_back();
+    bool ok = read_image(tmp, ref.goldens.back(), why);
+    ref.golden_ms = ms_since(t0);
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    if (!ok) ref.error = why;
+    return ref;
+  }
+  // The goldens `run` accepts on this renderer (CaseRunner::candidates): the main one and
+  // the alternates without a renderer or whose renderer text the fingerprint contains.
+  const std::string fingerprint = renderer.describe();
+  std::vector<std::string> paths = {spec.golden};
+  for (const AlternateGolden& a : spec.alternates)
+    if (a.renderer.empty() || fingerprint.find(a.renderer) != std::string::npos) paths.push_back(a.path);
+  ref.golden_is_8bit = image_format_of(spec.golden) == ImageFormat::png;
+  for (const std::string& p : paths) {
+    ref.goldens.emplace_back();
+    if (!read_image(p, ref.goldens.back(), why)) {
+      ref.error = why;
+      return ref;
+    }
+  }
+  return ref;
+}
+
+}  // namespace
+
+CaseSpec apply_variant(const CaseSpec& spec, const Variant& v) {
+  CaseSpec s = spec;
+  for (ObjectSpec& o : s.objects) {
+    for (std::string* p : {&o.shaders.vertex, &o.shaders.fragment}) {
+      auto it = v.replace.find(*p);
+      if (it != v.replace.end()) *p = it->second;
+    }
+  }
+  if (!v.vertex_override.empty()) s.objects[0].shaders.vertex = v.vertex_override;
+  if (!v.fragment_override.empty()) s.objects[0].shaders.fragment = v.fragment_override;
+  return s;
+}
+
+std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, const std::vector<Variant>& variants,
+                                         const std::vector<VariantJob>& jobs, const VariantRunOptions& options,
+                                         const VariantProgress& progress) {
+  // Built lazily in each worker, after the fork (GL threads do not survive fork).
+  auto state = std::make_shared<WorkerState>();
+  JobFn job = [&, state](size_t i) -> CaseResult {
+    const VariantJob& j = jobs[i];
+    JobOutcome o;
+    if (!state->cases && state->error.empty()) {
+      state->renderer = make_osmesa_renderer(state->error);
+      if (state->renderer) state->cases = std::make_unique<CaseRenderer>(*state->renderer);
+    }
+    if (!state->cases) {
+      o.message = "cannot render: " + state->error;
+      return to_case_result(o);
+    }
+    CaseSpec spec = specs[j.case_index];
+    if (j.size > 0) spec.width = spec.height = j.size;
+    // Jobs come size by size: drop the previous size's references (48 MB a case at 1024).
+    if (j.size != state->last_size) state->references.clear(), state->last_size = j.size;
+    auto key = std::make_pair(j.case_index, j.size);
+    auto it = state->references.find(key);
+    if (it == state->references.end())
+      it = state->references.emplace(key, make_reference(*state->cases, *state->renderer, spec, options.golden_from_reference, j.case_index)).first;
+    const Reference& ref = it->second;
+    if (!ref.error.empty()) {
+      o.message = ref.error;
+      return to_case_result(o);
+    }
+    CaseRender mine = j.variant < 0 ? ref.render : state->cases->render(apply_variant(spec, variants[j.variant]));
+    if (options.steady_timing && j.variant >= 0 && mine.verdict == Verdict::pass &&
+        state->warmed.insert({j.variant, j.size}).second)
+      mine = state->cases->render(apply_variant(spec, variants[j.variant]));
+    o.render_ms = mine.render_ms;
+    o.golden_ms = ref.golden_ms;
+    if (mine.verdict != Verdict::pass) {
+      o.verdict = mine.verdict;
+      o.message = mine.message;
+      return to_case_result(o);
+    }
+    o.identical = same_pixels(mine.image, ref.render.image);
+    o.identical_8bit = o.identical || same_pixels(quantize_8bit(mine.image), ref.quantised);
+    Comparison c;
+    for (const Image& g : ref.goldens) {
+      c = compare_images(mine.image, g, ref.tolerance, ref.golden_is_8bit);
+      if (c.outcome == CompareOutcome::pass) break;
+    }
+    o.message = c.message;
+    switch (c.outcome) {
+      case CompareOutcome::pass: o.verdict = Verdict::pass; break;
+      case CompareOutcome::fail: o.verdict = Verdict::fail; break;
+      case CompareOutcome::nonfinite: o.verdict = Verdict::nonfinite; break;
+      case CompareOutcome::error: o.verdict = Verdict::error; break;
+    }
+    if (options.golden_from_reference) {
+      for (ComparatorKind k : all_comparators()) {
+        ComparatorVerdict v = run_comparator(k, mine.image, ref.goldens.front());
+        o.passes.push_back(v.pass);
+        o.compare_ms.push_back(v.ms);
+      }
+    }
+    return to_case_result(o);
+  };
+  SkeletonFn skeleton = [&](size_t i) {
+    CaseResult r;
+    r.name = specs[jobs[i].case_index].name;
+    r.file = specs[jobs[i].case_index].file;
+    return r;
+  };
+  std::vector<JobOutcome> out(jobs.size());
+  size_t done = 0;
+  run_pool(jobs.size(), options.pool, job, skeleton, [&](size_t i, CaseResult&& r) {
+    out[i] = from_case_result(r);
+    if (out[i].message.empty()) out[i].message = r.message;
+    if (progress) progress(++done, jobs.size());
+  });
+  return out;
+}
+
+}  // namespace sc

@@ -1,0 +1,11 @@
+#version 330 core
+// Example 20: the object reflects the light's colour, no shading yet.
+out vec4 FragColor;
+
+uniform vec3 objectColor;
+uniform vec3 lightColor;
+
+void main()
+{
+    FragColor = vec4(objectColor * lightColor, 1.0);
+}

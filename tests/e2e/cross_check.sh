@@ -1,0 +1,16 @@
+# --cross-check softpipe re-renders on softpipe and reports verdicts that differ:
+# llvmpipe silently stops a correct 100000-iteration loop at 65535 iterations.
+source "$(dirname "$0")/lib.sh"
+ST="$SOURCE_DIR/tests/accuracy/stability"
+sed -e 's|\.\./\.\./\.\./shaders|'"$SOURCE_DIR"'/shaders|' -e 's|fragment: loop100k.frag|fragment: '"$ST"'/loop100k.frag|' \
+    "$ST/loop-cap.yaml" >"$TMP/loop-cap.yaml"
+GALLIUM_DRIVER=softpipe expect_status 0 "$SHADERCHECK" render "$TMP/loop-cap.yaml" -o "$TMP/loop-cap.png"
+expect_status 1 "$SHADERCHECK" run "$TMP/loop-cap.yaml"        # llvmpipe: the loop cap bites
+expect_status 1 "$SHADERCHECK" run "$TMP/loop-cap.yaml" --cross-check softpipe --json "$TMP/r.json"
+expect_output "CROSS-CHECK: loop-cap: cross-check: fail here but pass on softpipe"
+expect_output "1 of 1 verdicts differ"
+grep -q '"rule": "cross-check"' "$TMP/r.json" || fail "the cross-check finding is not in the JSON report"
+# Shipped cases agree on both drivers.
+expect_status 0 "$SHADERCHECK" run "$SOURCE_DIR/cases/specular/specular-highlight.yaml" --cross-check softpipe
+expect_output "0 of 1 verdicts differ"
+echo "ok: cross-check"
