@@ -51,6 +51,7 @@ add_library(sc_report STATIC
 target_link_libraries(sc_report PUBLIC sc_core PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(sc_run STATIC
+  run/draw_case.cpp
   run/case_runner.cpp
   run/golden_digests.cpp
   run/worker_pool.cpp

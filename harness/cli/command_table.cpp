@@ -8,6 +8,7 @@ const CommandInfo kCommands[] = {
     {"run", "render cases and compare them with their golden images", true},
     {"bless", "write golden images where they are missing or differ", true},
     {"render", "render one case to an image file", true},
+    {"grade", "grade a class's submissions: gradebook, per-student reports, class summary", true},
     {"verify-golden", "check golden images against an independent CPU reference", true},
     {"mutate", "mutation score of a case suite: mutants of its reference shaders", true},
     {"sweep", "speed against accuracy over image sizes and comparators", true},

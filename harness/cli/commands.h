@@ -26,6 +26,7 @@ int cmd_lint(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_bless(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+int cmd_grade(int argc, char** argv);
 int cmd_verify_golden(int argc, char** argv);
 int cmd_mutate(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);

@@ -19,6 +19,7 @@ const EngineHandler kHandlers[] = {
     {"run", sc::cmd_run},
     {"bless", sc::cmd_bless},
     {"render", sc::cmd_render},
+    {"grade", sc::cmd_grade},
     {"verify-golden", sc::cmd_verify_golden},
     {"mutate", sc::cmd_mutate},
     {"sweep", sc::cmd_sweep},

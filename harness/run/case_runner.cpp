@@ -10,8 +10,7 @@
 #include "core/text_util.h"
 #include "image/compare.h"
 #include "image/image_io.h"
-#include "render/scene.h"
-#include "render/uniform_binder.h"
+#include "run/draw_case.h"
 
 namespace fs = std::filesystem;
 
@@ -21,19 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-void fill_metrics(const Comparison& c, CaseMetrics& m) {
-  m.present = true;
-  m.max_error = c.metrics.max_error;
-  m.max_x = c.metrics.max_x;
-  m.max_y = c.metrics.max_y;
-  m.max_channel = c.metrics.max_channel;
-  m.failing_pixels = c.metrics.failing_pixels;
-  m.allowed_failing = c.metrics.allowed_failing;
-  m.differing_pixels = c.metrics.differing_pixels;
-  m.rmse = c.metrics.rmse;
-  m.psnr = std::isinf(c.metrics.psnr) ? -1.0 : c.metrics.psnr;
-  m.nonfinite_pixels = c.metrics.nonfinite_pixels;
-}
 
 std::string safe_file_name(const std::string& name) {
   std::string s;
@@ -68,74 +54,16 @@ CaseResult CaseRunner::run(const CaseSpec& spec) {
   r.file = spec.file;
   r.renderer = renderer_.describe();
 
-  const Mat4 view = view_matrix(spec.camera);
-  const Mat4 projection = projection_matrix(spec.camera, spec.width, spec.height);
-  FrameSpec frame;
-  frame.width = spec.width;
-  frame.height = spec.height;
-  for (int i = 0; i < 4; ++i) frame.clear[i] = static_cast<float>(spec.clear[i]);
-
-  bool binding_error = false;
-  for (const ObjectSpec& obj : spec.objects) {
-    auto t0 = Clock::now();
-    ShaderSource vs{obj.shaders.vertex, ""}, fs_src{obj.shaders.fragment, ""};
-    for (ShaderSource* s : {&vs, &fs_src}) {
-      std::string why;
-      if (!read_text_file(s->path, s->text, &why)) {
-        r.verdict = Verdict::error;
-        r.message = "cannot read shader " + s->path + ": " + why;
-        return r;
-      }
-    }
-    r.phases.load += ms_since(t0);
-    auto t1 = Clock::now();
-    ProgramBuild build = renderer_.build(vs, fs_src);
-    r.phases.build += ms_since(t1);
-    r.diagnostics.insert(r.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
-    if (build.status != ProgramBuild::Status::ok) {
-      bool compile = build.status == ProgramBuild::Status::compile_error;
-      r.verdict = compile ? Verdict::compile_error : Verdict::link_error;
-      r.message = std::string(compile ? "the shaders of '" : "the program of '") + obj.name +
-                  (compile ? "' do not compile" : "' does not link");
-      int errors = 0;
-      for (const auto& d : build.diagnostics) errors += d.severity == Severity::error;
-      r.message += " (" + std::to_string(errors) + " error" + (errors == 1 ? "" : "s") + ")";
-      return r;
-    }
-    BuiltinUniforms builtins;
-    builtins.model = model_matrix(obj.model);
-    builtins.view = view;
-    builtins.projection = projection;
-    builtins.view_pos = spec.camera.position;
-    std::string label = "'" + obj.name + "' (" + fs::path(obj.shaders.vertex).filename().string() + " + " +
-                        fs::path(obj.shaders.fragment).filename().string() + ")";
-    Binding binding = bind_uniforms(build.uniforms, obj.uniforms, builtins, spec.file, label);
-    r.diagnostics.insert(r.diagnostics.end(), binding.diagnostics.begin(), binding.diagnostics.end());
-    if (has_errors(binding.diagnostics)) binding_error = true;
-    frame.draws.push_back(Draw{build.id, std::move(binding.settings)});
-  }
-  if (binding_error) {
-    r.verdict = Verdict::error;
-    r.message = "the case's uniform values do not fit the program";
-    return r;
-  }
-
-  RenderOutput out = renderer_.render(frame);
-  r.phases.draw = out.draw_ms;
-  r.phases.readback = out.readback_ms;
-  if (!out.ok) {
-    r.verdict = Verdict::error;
-    r.message = "rendering failed: " + out.error;
-    return r;
-  }
+  Image image;
+  if (!draw_case(renderer_, spec, MainSources{}, image, r)) return r;
 
   switch (options_.mode) {
-    case RunMode::check: check(spec, out.image, r); break;
-    case RunMode::bless: bless(spec, out.image, r); break;
+    case RunMode::check: check(spec, image, r); break;
+    case RunMode::bless: bless(spec, image, r); break;
     case RunMode::render: {
       auto t0 = Clock::now();
       std::string why;
-      if (write_image(options_.render_output, out.image, why)) {
+      if (write_image(options_.render_output, image, why)) {
         r.verdict = Verdict::pass;
         r.message = "wrote " + options_.render_output;
         r.written.push_back(options_.render_output);
@@ -211,7 +139,7 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, CaseResult& r)
                    c.metrics.failing_pixels < r.metrics.failing_pixels);
     if (better) {
       reported = true;
-      fill_metrics(c, r.metrics);
+      r.metrics = metrics_of(c);
       r.message = c.message + suffix;
       switch (c.outcome) {
         case CompareOutcome::pass: r.verdict = Verdict::pass; break;

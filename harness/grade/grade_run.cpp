@@ -1,0 +1,211 @@
+#include "grade/grade_run.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "core/exit_status.h"
+#include "core/text_util.h"
+#include "grade/grade_job.h"
+#include "grade/grade_plan.h"
+#include "grade/journal.h"
+#include "grade/progress.h"
+#include "grade/submission.h"
+#include "run/worker_pool.h"
+
+namespace fs = std::filesystem;
+
+namespace sc::grade {
+namespace {
+
+bool is_inside(const fs::path& child, const fs::path& parent) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(child, ec), p = fs::weakly_canonical(parent, ec);
+  auto [pe, ce] = std::mismatch(p.begin(), p.end(), c.begin(), c.end());
+  return pe == p.end();
+}
+
+}  // namespace
+
+int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
+  auto t0 = std::chrono::steady_clock::now();
+  AssignmentLoad load = load_assignment_file(opt.assignment);
+  for (const Diagnostic& d : load.diagnostics) err << format(d) << "\n";
+  if (!load.ok) return to_int(ExitStatus::usage);
+  Assignment& a = load.assignment;
+  if (opt.reference) a.expected = Assignment::Expected::reference;
+  const bool reference = a.expected == Assignment::Expected::reference;
+  const double timeout = opt.timeout_s > 0 ? opt.timeout_s : a.timeout_s;
+  const long memory = opt.memory_limit_mb >= 0 ? opt.memory_limit_mb
+                                               : (a.memory_limit_mb > 0 ? a.memory_limit_mb : kDefaultMemoryLimitMb);
+  if (!reference) {
+    // A missing golden is the instructor's problem: say so once, before grading anyone.
+    bool missing = false;
+    for (const Exercise& e : a.exercises)
+      for (const GradedCase& c : e.cases) {
+        std::vector<std::pair<std::string, SourcePos>> all{{c.spec.golden, c.spec.golden_pos}};
+        for (const AlternateGolden& alt : c.spec.alternates) all.push_back({alt.path, alt.pos});
+        for (const auto& [path, pos] : all) {
+          std::error_code ec;
+          if (!path.empty() && fs::is_regular_file(path, ec)) continue;
+          err << format(make_error(c.spec.file, pos.line, pos.column, "case-missing-file",
+                                   "golden image not found: " + path + " (bless it, or grade with expected: reference)"))
+              << "\n";
+          missing = true;
+        }
+      }
+    if (missing) return to_int(ExitStatus::usage);
+  }
+
+  std::string out_dir = opt.out;
+  if (out_dir.empty() && opt.gradescope)
+    out_dir = (fs::path(opt.gradescope_results).parent_path() / "shadercheck").string();
+  if (out_dir.empty()) {
+    err << "shadercheck grade: error: --out DIR is required\n";
+    return to_int(ExitStatus::usage);
+  }
+  const std::string sub_root = opt.gradescope ? opt.gradescope_submission : opt.submissions;
+  std::error_code ec;
+  if (!fs::is_directory(sub_root, ec)) {
+    err << format(make_error(sub_root, 0, 0, "usage", "the submissions folder does not exist")) << "\n";
+    return to_int(ExitStatus::usage);
+  }
+  if (is_inside(out_dir, sub_root)) {
+    err << format(make_error(out_dir, 0, 0, "usage",
+                             "the output folder is inside the submissions folder: it would be graded as a student"))
+        << "\n";
+    return to_int(ExitStatus::usage);
+  }
+  fs::create_directories(out_dir, ec);
+  if (ec) {
+    err << format(make_error(out_dir, 0, 0, "usage", "cannot create the output folder: " + ec.message())) << "\n";
+    return to_int(ExitStatus::usage);
+  }
+  const fs::path outp(out_dir);
+  const std::string work_dir = (outp / ".work").string();
+
+  Diagnostics problems;
+  std::vector<Submission> subs;
+  if (opt.gradescope) subs.push_back(load_submission(sub_root, "submission", "submission", a, work_dir));
+  else subs = load_submissions(sub_root, a, work_dir, problems);
+  for (const Diagnostic& d : problems) err << format(d) << "\n";
+  if (has_errors(problems)) return to_int(ExitStatus::usage);
+  if (subs.empty()) {
+    err << format(make_error(sub_root, 0, 0, "usage", "no submissions found (one folder or .zip per student)")) << "\n";
+    return to_int(ExitStatus::usage);
+  }
+
+  const bool lint = opt.lint && lint_available();
+  std::vector<Job> jobs = plan_jobs(a, subs, reference, lint, opt.jobs);
+
+  const std::string journal_path = (outp / "journal.jsonl").string();
+  if (opt.fresh) fs::remove(journal_path, ec);
+  Journal journal;
+  std::string why;
+  if (!journal.open(journal_path, why)) {
+    err << format(make_error(journal_path, 0, 0, "usage", "cannot open the journal: " + why)) << "\n";
+    return to_int(ExitStatus::usage);
+  }
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (!journal.find(jobs[i].key, jobs[i].hash)) todo.push_back(i);
+
+  std::vector<JobSpec> specs(todo.size());
+  for (size_t k = 0; k < todo.size(); ++k) {
+    const Job& j = jobs[todo[k]];
+    JobSpec& sp = specs[k];
+    sp.exercise = &a.exercises[j.exercise];
+    sp.files = &subs[j.student].exercises[j.exercise];
+    sp.reference = reference;
+    if (j.graded >= 0) {
+      sp.graded = &sp.exercise->cases[static_cast<size_t>(j.graded)];
+      sp.image_base = safe_id(sp.graded->spec.name);
+      if (sp.graded->visibility != Visibility::hidden) {
+        sp.image_dir = (outp / "students" / subs[j.student].id / "images").string();
+        sp.expected_dir = (outp / "expected").string();
+      }
+    }
+  }
+
+  const bool terminal = opt.progress < 0 ? ::isatty(STDOUT_FILENO) : opt.progress == 1;
+  Progress progress(out, terminal, static_cast<int>(jobs.size()), static_cast<int>(jobs.size() - todo.size()),
+                    opt.quiet);
+  PoolOptions pool;
+  pool.jobs = opt.jobs;
+  pool.timeout_s = timeout;
+  pool.memory_limit_mb = memory;
+  // Each worker makes its renderer on its first job, after the fork (GL drivers
+  // start threads, and threads do not survive fork).
+  auto worker = std::make_shared<std::unique_ptr<GradeWorker>>();
+  JobFn job_fn = [&, worker](size_t k) -> CaseResult {
+    if (!*worker) *worker = std::make_unique<GradeWorker>(opt.jobs);
+    return (*worker)->run(specs[k]);
+  };
+  SkeletonFn skeleton = [&](size_t k) {
+    CaseResult r;
+    const Job& j = jobs[todo[k]];
+    r.name = j.graded >= 0 ? specs[k].graded->spec.name : std::string(grade_rules::kLintPrefix) + specs[k].exercise->name;
+    r.file = j.graded >= 0 ? specs[k].graded->spec.file : "";
+    return r;
+  };
+  bool journal_failed = false;
+  run_pool(todo.size(), pool, job_fn, skeleton, [&](size_t k, CaseResult&& r) {
+    const Job& j = jobs[todo[k]];
+    std::string jerr;
+    if (!journal.append(j.key, j.hash, r, jerr) && !journal_failed) {
+      err << format(make_error(journal_path, 0, 0, "grade-io", "cannot append to the journal: " + jerr)) << "\n";
+      journal_failed = true;
+    }
+    progress.job_done(subs[j.student].name, j.graded >= 0 ? r.name : "lint " + specs[k].exercise->name,
+                      verdict_name(r.verdict));
+  });
+  progress.finish();
+  if (!journal.sync(why))
+    err << format(make_error(journal_path, 0, 0, "grade-io", "cannot sync the journal: " + why)) << "\n";
+
+  // Everything below is rebuilt from the journal alone.
+  GradeBook book = collect(a, subs, jobs, journal, timeout, outp);
+  book.jobs_run = static_cast<int>(todo.size());
+  book.jobs_resumed = static_cast<int>(jobs.size() - todo.size());
+  book.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  // Outputs, each written whole through a temporary file and rename.
+  bool write_failed = false;
+  auto write = [&](const fs::path& path, const std::string& text) {
+    std::string e;
+    fs::create_directories(path.parent_path(), ec);
+    if (!write_file_atomic(path.string(), text, &e)) {
+      err << format(make_error(path.string(), 0, 0, "grade-io", "cannot write: " + e)) << "\n";
+      write_failed = true;
+    }
+  };
+  write(outp / "gradebook.csv", gradebook_csv(book));
+  write(outp / "results.json", results_json(book));
+  write(outp / "summary.md", summary_md(book));
+  for (const StudentOutcome& s : book.students) {
+    fs::path dir = outp / "students" / s.submission->id;
+    write(dir / "report.md", student_report_md(book, s));
+    write(dir / "report.html", student_report_html(book, s));
+  }
+  if (opt.gradescope) write(opt.gradescope_results, gradescope_json(book, book.students.front()));
+
+  if (!opt.quiet) {
+    for (const StudentOutcome& s : book.students)
+      out << "  " << s.submission->name << ": " << points_text(s.points) << " / " << points_text(s.max_points) << "\n";
+  }
+  char line[200];
+  std::snprintf(line, sizeof(line), "graded %zu submission%s: %d jobs (%d run, %d from the journal) in %.2f s\n",
+                subs.size(), subs.size() == 1 ? "" : "s", book.jobs_total, book.jobs_run, book.jobs_resumed,
+                book.wall_ms / 1000.0);
+  out << line << "wrote " << (outp / "gradebook.csv").string() << ", results.json, summary.md and "
+      << book.students.size() << " student report" << (book.students.size() == 1 ? "" : "s") << " in "
+      << (outp / "students").string() << "\n";
+  if (opt.gradescope) out << "wrote " << opt.gradescope_results << "\n";
+  if (!lint && opt.lint) out << "note: lint findings are not included (this build has no lint layer)\n";
+  return to_int(write_failed || journal_failed ? ExitStatus::usage : ExitStatus::ok);
+}
+
+}  // namespace sc::grade

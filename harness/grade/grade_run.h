@@ -1,0 +1,37 @@
+// `shadercheck grade`: the whole run. Load the assignment and the submissions,
+// run every (student, case) job not already in the journal in the worker pool,
+// then rebuild every output from the journal and write it atomically.
+#pragma once
+#include <ostream>
+#include <string>
+
+namespace sc::grade {
+
+struct GradeOptions {
+  std::string assignment;
+  std::string submissions;     // folder of submissions (one folder or .zip per student)
+  std::string out;             // output folder (journal, reports, gradebook)
+  bool gradescope = false;     // one submission in Gradescope's layout
+  std::string gradescope_submission = "/autograder/submission";
+  std::string gradescope_results = "/autograder/results/results.json";
+  int jobs = 1;
+  double timeout_s = 0;        // 0: the assignment's (default 10 s)
+  long memory_limit_mb = -1;   // -1: the assignment's, else kDefaultMemoryLimitMb; 0: none
+  bool reference = false;      // force `expected: reference`
+  bool lint = true;
+  bool fresh = false;          // ignore (and replace) an existing journal
+  bool quiet = false;
+  int progress = -1;           // -1 auto (a terminal), 0 plain lines, 1 bar
+};
+
+// RLIMIT_AS per worker. It counts virtual memory: a forked worker inherits the
+// parent's mappings and llvmpipe adds threads and JIT code. Measured peak of a
+// worker over 1200 jobs (100 unique submissions, docs/GRADING.md): 0.95 GB, and
+// grading still gives the same scores at 1.1 GB; 2 GB leaves room for other
+// machines' thread counts and a larger case.
+constexpr long kDefaultMemoryLimitMb = 2048;
+
+// Returns the process exit status (core/exit_status.h); prints to `out`/`err`.
+int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace sc::grade

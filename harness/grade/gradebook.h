@@ -1,0 +1,73 @@
+// The graded batch as plain data, and the writers of the batch-wide outputs:
+// gradebook.csv, results.json (everything), summary.md, and Gradescope's
+// results.json. Built in the parent from the journal only (grade_run.cpp), so a
+// resumed run writes exactly what an uninterrupted one would.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "grade/assignment.h"
+#include "grade/scoring.h"
+#include "grade/submission.h"
+#include "report/case_result.h"
+
+namespace sc::grade {
+
+struct CaseOutcome {
+  const GradedCase* graded = nullptr;
+  CaseResult result;
+  CaseScore score;
+  std::string yours_image, diff_image, expected_image;  // relative to the student's folder; "" = none
+};
+
+struct ExerciseOutcome {
+  const Exercise* exercise = nullptr;
+  const ExerciseFiles* files = nullptr;
+  std::vector<CaseOutcome> cases;
+  Diagnostics compiler;   // Mesa's messages, once per exercise (not once per case)
+  Diagnostics lint;       // sc_lint findings
+  bool lint_ran = false;
+  double points = 0, max_points = 0;
+};
+
+struct StudentOutcome {
+  const Submission* submission = nullptr;
+  std::vector<ExerciseOutcome> exercises;
+  double points = 0, max_points = 0;
+};
+
+struct SimilarFlag {
+  std::string exercise;
+  std::string a, b;        // student names
+  double similarity = 0;
+  size_t shared = 0;
+};
+
+struct GradeBook {
+  const Assignment* assignment = nullptr;
+  std::vector<StudentOutcome> students;
+  std::vector<SimilarFlag> similar;
+  double timeout_s = 0;
+  int jobs_total = 0, jobs_run = 0, jobs_resumed = 0;
+  double wall_ms = 0;
+  std::string renderer;
+};
+
+std::string gradebook_csv(const GradeBook& g);
+std::string results_json(const GradeBook& g);
+std::string summary_md(const GradeBook& g);
+// One student in Gradescope's results.json shape (../shared/design/grading.md).
+std::string gradescope_json(const GradeBook& g, const StudentOutcome& s);
+
+// Per-student reports (student_report.cpp). Image paths are relative to the
+// student's folder, where the reports are written.
+std::string student_report_md(const GradeBook& g, const StudentOutcome& s);
+std::string student_report_html(const GradeBook& g, const StudentOutcome& s);
+
+// Shared helpers.
+std::string points_text(double p);          // "2", "1.25"
+std::string csv_field(const std::string& s);
+// The Markdown shown for one case (verdict only for hidden cases).
+std::string case_output_md(const CaseOutcome& c, bool with_images);
+
+}  // namespace sc::grade

@@ -1,0 +1,161 @@
+#include "grade/scoring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "grade/grade_job.h"
+
+namespace sc::grade {
+namespace {
+
+bool has_rule(const CaseResult& r, const char* rule) {
+  for (const Diagnostic& d : r.diagnostics)
+    if (d.rule == rule) return true;
+  return false;
+}
+
+std::string percent(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * f);
+  return buf;
+}
+
+}  // namespace
+
+double partial_credit(const Scoring& s, double failing_share) {
+  if (!(failing_share >= 0)) return 0;  // NaN
+  if (failing_share <= s.full_at) return 1;
+  if (failing_share >= s.zero_at) return 0;
+  return (s.zero_at - failing_share) / (s.zero_at - s.full_at);
+}
+
+const std::vector<std::string>& failure_categories() {
+  static const std::vector<std::string> c = {"compile_error", "link_error", "timeout", "crash", "nonfinite",
+                                             "blank", "darker", "brighter", "colour", "shape", "interface",
+                                             "memory", "missing_file", "fail", "error"};
+  return c;
+}
+
+std::string category_phrase(const std::string& c) {
+  if (c == "compile_error") return "the shaders do not compile";
+  if (c == "link_error") return "the shaders do not link";
+  if (c == "timeout") return "the shader runs too long (time limit)";
+  if (c == "crash") return "the renderer crashed on the shader";
+  if (c == "nonfinite") return "NaN or Inf pixels";
+  if (c == "blank") return "the render is blank (one flat colour)";
+  if (c == "darker") return "the image is too dark where it differs (a light term missing or too weak)";
+  if (c == "brighter") return "the image is too bright where it differs (a term added twice or too strong)";
+  if (c == "colour") return "the colour is wrong where it differs (a term from the wrong uniform)";
+  if (c == "shape") return "the object's outline is wrong (transforms or gl_Position)";
+  if (c == "interface") return "the shader's uniforms do not fit the lab's interface";
+  if (c == "missing_file") return "the shader files are missing or unreadable";
+  if (c == "memory") return "the shader needs more memory than the limit";
+  if (c == "fail") return "the image differs";
+  if (c == "error") return "it could not be graded";
+  return c;
+}
+
+namespace {
+CaseScore score_without_hint(const GradedCase& gc, const CaseResult& r, double timeout_s);
+}
+
+CaseScore score_case(const GradedCase& gc, const CaseResult& r, double timeout_s) {
+  CaseScore s = score_without_hint(gc, r, timeout_s);
+  auto hint = gc.hints.find(s.category);
+  if (!s.passed && hint != gc.hints.end()) s.reason += ". Likely: " + hint->second;
+  return s;
+}
+
+namespace {
+
+CaseScore score_without_hint(const GradedCase& gc, const CaseResult& r, double timeout_s) {
+  CaseScore s;
+  s.max_points = gc.points;
+  const long pixels = static_cast<long>(gc.spec.width) * gc.spec.height;
+  switch (r.verdict) {
+    case Verdict::pass:
+      s.points = gc.points;
+      s.passed = true;
+      s.category = "pass";
+      s.reason = r.metrics.present && r.metrics.failing_pixels == 0 && r.metrics.differing_pixels == 0
+                     ? "matches the expected image"
+                     : "matches the expected image within the tolerance";
+      return s;
+    case Verdict::fail: {
+      if (has_rule(r, grade_rules::kConstant)) {
+        s.category = "blank";
+        s.reason = "your render is one flat colour: a blank or constant image earns nothing";
+        return s;
+      }
+      if (has_rule(r, grade_rules::kInterface)) {
+        s.category = "interface";
+        s.reason = r.message;
+        return s;
+      }
+      s.category = "fail";
+      for (const char* k : {grade_rules::kDarker, grade_rules::kBrighter, grade_rules::kColour, grade_rules::kShape})
+        if (has_rule(r, k)) s.category = std::string(k).substr(6);  // "grade-darker" -> "darker"
+      double share = pixels > 0 ? static_cast<double>(r.metrics.failing_pixels) / pixels : 1.0;
+      std::string what = std::to_string(r.metrics.failing_pixels) + " pixels (" + percent(share) +
+                         ") differ from the expected image beyond the tolerance (" +
+                         std::to_string(r.metrics.allowed_failing) + " allowed)";
+      if (gc.scoring.mode == Scoring::Mode::partial) {
+        double f = partial_credit(gc.scoring, share);
+        s.points = gc.points * f;
+        s.reason = what + ": " + percent(f) + " of the points (full credit up to " + percent(gc.scoring.full_at) +
+                   " differing pixels, none from " + percent(gc.scoring.zero_at) + ")";
+      } else {
+        s.reason = what;
+      }
+      return s;
+    }
+    case Verdict::nonfinite:
+      s.category = "nonfinite";
+      s.reason = std::to_string(r.metrics.nonfinite_pixels) +
+                 " pixels are NaN or Inf (shown magenta): often pow() of a negative base, or a division by zero; "
+                 "such an image earns nothing";
+      return s;
+    case Verdict::compile_error:
+      s.category = "compile_error";
+      s.reason = r.message + ": see the compiler messages above";
+      return s;
+    case Verdict::link_error:
+      s.category = "link_error";
+      s.reason = r.message + ": the vertex shader's outputs and the fragment shader's inputs must match";
+      return s;
+    case Verdict::timeout: {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    "the shader did not finish within the %.1f s time limit: look for a loop that runs too long",
+                    timeout_s);
+      s.category = "timeout";
+      s.reason = buf;
+      return s;
+    }
+    case Verdict::crash:
+      s.category = "crash";
+      s.reason = "the renderer crashed on this shader (" + r.message +
+                 "): most often it needed more memory than the grader allows (very large arrays or loops)";
+      return s;
+    case Verdict::error:
+      if (has_rule(r, grade_rules::kMemory)) {
+        s.category = "memory";
+        s.reason = "compiling or running your shader needed more memory than the grader allows: look for very "
+                   "large arrays or loops";
+        return s;
+      }
+      s.category = has_rule(r, "grade-missing-file") || has_rule(r, "grade-unreadable-file") ||
+                           has_rule(r, "grade-not-text") || has_rule(r, "grade-empty-file") ||
+                           has_rule(r, "grade-ambiguous-file") || has_rule(r, "grade-bad-archive")
+                       ? "missing_file"
+                       : "error";
+      s.reason = r.message;
+      return s;
+  }
+  return s;
+}
+
+}  // namespace
+
+}  // namespace sc::grade

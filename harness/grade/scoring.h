@@ -1,0 +1,31 @@
+// From a case's result to points, with the reason a student reads. Pure
+// function of the result computed by shadercheck itself (never of anything the
+// submission printed), so the same result always earns the same points.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "grade/assignment.h"
+#include "report/case_result.h"
+
+namespace sc::grade {
+
+struct CaseScore {
+  double points = 0;
+  double max_points = 0;
+  bool passed = false;
+  std::string category;   // for the summary: "pass", "compile_error", "darker", "missing_file", ...
+  std::string reason;     // one sentence for the student
+};
+
+CaseScore score_case(const GradedCase& gc, const CaseResult& r, double timeout_s);
+
+// The partial-credit curve alone: fraction of the points for a failing share of pixels.
+double partial_credit(const Scoring& s, double failing_share);
+
+// A short phrase per category, for the summary ("the image is too dark").
+std::string category_phrase(const std::string& category);
+// The categories a failing case can get (the keys `hints` may use).
+const std::vector<std::string>& failure_categories();
+
+}  // namespace sc::grade

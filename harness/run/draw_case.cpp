@@ -1,0 +1,106 @@
+#include "run/draw_case.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "core/text_util.h"
+#include "image/compare.h"
+#include "render/scene.h"
+#include "render/uniform_binder.h"
+
+namespace fs = std::filesystem;
+
+namespace sc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+bool draw_case(Renderer& renderer, const CaseSpec& spec, const MainSources& main, Image& out, CaseResult& r) {
+  const Mat4 view = view_matrix(spec.camera);
+  const Mat4 projection = projection_matrix(spec.camera, spec.width, spec.height);
+  FrameSpec frame;
+  frame.width = spec.width;
+  frame.height = spec.height;
+  for (int i = 0; i < 4; ++i) frame.clear[i] = static_cast<float>(spec.clear[i]);
+
+  bool binding_error = false;
+  for (size_t k = 0; k < spec.objects.size(); ++k) {
+    const ObjectSpec& obj = spec.objects[k];
+    auto t0 = Clock::now();
+    ShaderSource vs{obj.shaders.vertex, ""}, fs_src{obj.shaders.fragment, ""};
+    if (k == 0 && main.vertex) vs = *main.vertex;
+    if (k == 0 && main.fragment) fs_src = *main.fragment;
+    for (ShaderSource* s : {&vs, &fs_src}) {
+      if (k == 0 && ((s == &vs && main.vertex) || (s == &fs_src && main.fragment))) continue;
+      std::string why;
+      if (!read_text_file(s->path, s->text, &why)) {
+        r.verdict = Verdict::error;
+        r.message = "cannot read shader " + s->path + ": " + why;
+        return false;
+      }
+    }
+    r.phases.load += ms_since(t0);
+    auto t1 = Clock::now();
+    ProgramBuild build = renderer.build(vs, fs_src);
+    r.phases.build += ms_since(t1);
+    r.diagnostics.insert(r.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
+    if (build.status != ProgramBuild::Status::ok) {
+      bool compile = build.status == ProgramBuild::Status::compile_error;
+      r.verdict = compile ? Verdict::compile_error : Verdict::link_error;
+      int errors = 0;
+      for (const auto& d : build.diagnostics) errors += d.severity == Severity::error;
+      r.message = std::string(compile ? "the shaders of '" : "the program of '") + obj.name +
+                  (compile ? "' do not compile" : "' does not link") + " (" + std::to_string(errors) + " error" +
+                  (errors == 1 ? "" : "s") + ")";
+      return false;
+    }
+    BuiltinUniforms builtins;
+    builtins.model = model_matrix(obj.model);
+    builtins.view = view;
+    builtins.projection = projection;
+    builtins.view_pos = spec.camera.position;
+    std::string label = "'" + obj.name + "' (" + fs::path(vs.path).filename().string() + " + " +
+                        fs::path(fs_src.path).filename().string() + ")";
+    Binding binding = bind_uniforms(build.uniforms, obj.uniforms, builtins, spec.file, label);
+    r.diagnostics.insert(r.diagnostics.end(), binding.diagnostics.begin(), binding.diagnostics.end());
+    if (has_errors(binding.diagnostics)) binding_error = true;
+    frame.draws.push_back(Draw{build.id, std::move(binding.settings)});
+  }
+  if (binding_error) {
+    r.verdict = Verdict::error;
+    r.message = "the case's uniform values do not fit the program";
+    return false;
+  }
+  RenderOutput ro = renderer.render(frame);
+  r.phases.draw += ro.draw_ms;
+  r.phases.readback += ro.readback_ms;
+  if (!ro.ok) {
+    r.verdict = Verdict::error;
+    r.message = "rendering failed: " + ro.error;
+    return false;
+  }
+  out = std::move(ro.image);
+  return true;
+}
+
+CaseMetrics metrics_of(const Comparison& c) {
+  CaseMetrics m;
+  m.present = true;
+  m.max_error = c.metrics.max_error;
+  m.max_x = c.metrics.max_x;
+  m.max_y = c.metrics.max_y;
+  m.max_channel = c.metrics.max_channel;
+  m.failing_pixels = c.metrics.failing_pixels;
+  m.allowed_failing = c.metrics.allowed_failing;
+  m.differing_pixels = c.metrics.differing_pixels;
+  m.rmse = c.metrics.rmse;
+  m.psnr = std::isinf(c.metrics.psnr) ? -1.0 : c.metrics.psnr;
+  m.nonfinite_pixels = c.metrics.nonfinite_pixels;
+  return m;
+}
+
+}  // namespace sc

@@ -1,0 +1,12 @@
+# Tests of `shadercheck grade` (ctest -R '^grade\.'): unit tests of the grade
+# layer, and end-to-end runs over the synthetic class of make_class.py.
+add_executable(grade_unit_tests grade_unit_test.cpp)
+target_link_libraries(grade_unit_tests PRIVATE sc_grade sc_core GTest::gtest_main)
+target_compile_definitions(grade_unit_tests PRIVATE SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(grade_unit_tests TEST_PREFIX "grade.unit." DISCOVERY_TIMEOUT 60)
+
+set(GRADE_ENV "SHADERCHECK=$<TARGET_FILE:shadercheck-engine>;SOURCE_DIR=${CMAKE_SOURCE_DIR};MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache")
+foreach(t class resume gradescope memory)
+  add_test(NAME grade.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/grade_${t}.sh)
+  set_tests_properties(grade.${t} PROPERTIES ENVIRONMENT "${GRADE_ENV}" TIMEOUT 120)
+endforeach()
