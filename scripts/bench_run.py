@@ -6,11 +6,11 @@ Generates N cases on the shipped specular pair that differ in their uniforms, ea
 with its own golden (blessed first), then times `shadercheck run --jobs 1` on 1
 and on N cases, several times: as a fresh checkout (empty Mesa shader cache and
 digest cache, the goldens' digest sidecar present), with no digests at all (every
-golden decoded and compared pixel by pixel), and warm. The per-phase medians
-printed last come from the final configuration's --json. Prints a Markdown
+golden decoded and compared pixel by pixel), and warm, interleaved. The per-phase
+medians printed last come from the last warm run's --json. Prints a Markdown
 table for docs/BENCHMARKS.md and the median per-phase times from --json.
 
-usage: scripts/bench_run.py [--cases 101] [--repeats 7] [--size 256]
+usage: scripts/bench_run.py [--cases 301] [--repeats 9] [--size 256]
 """
 import argparse, json, os, shutil, statistics, subprocess, sys, tempfile, time, platform
 
@@ -53,8 +53,8 @@ def run(folder, files, cache, json_path=None):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cases", type=int, default=101)
-    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--cases", type=int, default=301)
+    ap.add_argument("--repeats", type=int, default=9)
     ap.add_argument("--size", type=int, default=256)
     a = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="sc_bench_")
@@ -71,22 +71,26 @@ def main():
         # fresh checkout: caches empty, goldens with the digest sidecar bless wrote;
         # no digests: caches empty and no sidecar, so every golden is decoded;
         # warm: Mesa's shader cache and the digest cache filled by an earlier run.
-        for label in ("fresh checkout", "no digests", "warm"):
-            one, many = [], []
-            if label == "no digests":
-                os.remove(sidecar)
-            elif not os.path.exists(sidecar):
-                open(sidecar, "w").write(saved)
-            for r in range(a.repeats):
+        labels = ("fresh checkout", "no digests", "warm")
+        times = {label: ([], []) for label in labels}
+        # Interleaved: each repeat runs every configuration, so drifting machine load
+        # spreads over all of them instead of biasing one.
+        for r in range(a.repeats):
+            for label in labels:
+                if label == "no digests":
+                    os.remove(sidecar)
+                elif not os.path.exists(sidecar):
+                    open(sidecar, "w").write(saved)
                 cache = warm if label == "warm" else os.path.join(tmp, f"cache-cold-{r}")
                 if label != "warm":
                     shutil.rmtree(cache, ignore_errors=True)
-                one.append(run(tmp, files[:1], cache))
+                times[label][0].append(run(tmp, files[:1], cache))
                 if label != "warm":
                     shutil.rmtree(cache, ignore_errors=True)
-                many.append(run(tmp, files, cache, os.path.join(tmp, "r.json")))
-            rows[label] = (statistics.median(one), statistics.median(many))
-        phases = json.load(open(os.path.join(tmp, "r.json")))["cases"]
+                times[label][1].append(run(tmp, files, cache, os.path.join(tmp, f"r-{label}.json")))
+        for label in labels:
+            rows[label] = (statistics.median(times[label][0]), statistics.median(times[label][1]))
+        phases = json.load(open(os.path.join(tmp, "r-warm.json")))["cases"]
         later = phases[1:]  # every case after the first shares the compiled program
         med = {k: statistics.median(c["phases_ms"][k] for c in later) for k in later[0]["phases_ms"]}
         first = phases[0]["phases_ms"]

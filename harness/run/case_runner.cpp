@@ -188,9 +188,9 @@ bool CaseRunner::identical_to_known_golden(const std::string& golden_path, const
       facts.channels != render.channels)
     return false;
   // NaN quantises to 0 in a PNG: a non-finite render must take the full path.
-  for (float v : render.pixels)
-    if (!std::isfinite(v)) return false;
-  return pixel_digest(render, is8) == facts.pixels;
+  bool finite = false;
+  Digest d = pixel_digest(render, is8, &finite);
+  return finite && d == facts.pixels;
 }
 
 void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -99,21 +100,28 @@ void GoldenDigests::store(const Digest& key, const GoldenFacts& f) {
   write_file_atomic(dir_ + "/" + key.hex(), "v1 " + facts_line(f) + "\n");  // a cache: failing to write is fine
 }
 
-Digest pixel_digest(const Image& img, bool as_8bit) {
+Digest pixel_digest(const Image& img, bool as_8bit, bool* all_finite) {
   Hasher h;
   const int dims[3] = {img.width, img.height, img.channels};
   h.update(dims, sizeof(dims));
+  bool finite = true;
+  const size_t n = img.pixels.size();
   if (as_8bit) {
     unsigned char codes[4096];  // hashed in chunks: no per-case allocation
-    const size_t n = img.pixels.size();
     for (size_t i = 0; i < n; i += sizeof(codes)) {
       size_t m = std::min(sizeof(codes), n - i);
-      for (size_t j = 0; j < m; ++j) codes[j] = quantize_8bit_code(img.pixels[i + j]);
+      for (size_t j = 0; j < m; ++j) {
+        float v = img.pixels[i + j];
+        finite &= std::isfinite(v);
+        codes[j] = quantize_8bit_code(v);
+      }
       h.update(codes, m);
     }
   } else {
-    h.update(img.pixels.data(), img.pixels.size() * sizeof(float));
+    for (float v : img.pixels) finite &= std::isfinite(v);
+    h.update(img.pixels.data(), n * sizeof(float));
   }
+  if (all_finite) *all_finite = finite;
   return h.finish();
 }
 

@@ -54,6 +54,9 @@ std::vector<std::string> refresh_digest_sidecars(const std::vector<std::string>&
 
 // What the pixel digest covers: for PNG goldens the 8-bit codes the render
 // quantises to (the same codes the golden decodes from); for EXR the floats.
-Digest pixel_digest(const Image& img, bool as_8bit);
+// `all_finite`, when given, is set to whether every value is finite (checked in
+// the same pass: NaN quantises to 0 in a PNG, so a caller must not trust a match
+// of a non-finite render).
+Digest pixel_digest(const Image& img, bool as_8bit, bool* all_finite = nullptr);
 
 }  // namespace sc
