@@ -1,7 +1,10 @@
 #include "run/batch.h"
 
 #include <algorithm>
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -35,6 +38,19 @@ std::vector<Diagnostics> lint_specs(const std::vector<CaseSpec>& specs) {
     }
   }
   return out;
+}
+
+// llvmpipe's rasteriser threads per worker, unless the user set LP_NUM_THREADS.
+// Handing a 256x256 frame to threads costs more than drawing it inline (0.46 vs
+// 0.6-1.0 ms, docs/BENCHMARKS.md); at 1024x1024 a worker with cores to spare
+// draws in 5.5 instead of 9.1 ms. Several workers on few cores: inline, so
+// workers do not fight over cores.
+std::string llvmpipe_threads(const std::vector<CaseSpec>& specs, int jobs) {
+  long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
+  long share = cores > 0 ? cores / std::max(1, jobs) : 1;
+  long largest = 0;
+  for (const CaseSpec& s : specs) largest = std::max(largest, static_cast<long>(s.width) * s.height);
+  return share >= 2 && largest > 512L * 512L ? std::to_string(share) : "0";
 }
 
 }  // namespace
@@ -102,8 +118,10 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
     std::string error;
   };
   auto state = std::make_shared<WorkerState>();
+  const std::string lp_threads = llvmpipe_threads(specs, options.pool.jobs);
   JobFn job = [&, state](size_t i) -> CaseResult {
     if (!state->runner && state->error.empty()) {
+      if (!std::getenv("LP_NUM_THREADS")) ::setenv("LP_NUM_THREADS", lp_threads.c_str(), 1);
       state->renderer = make_osmesa_renderer(state->error);
       if (state->renderer) state->runner = std::make_unique<CaseRunner>(*state->renderer, options.run);
     }
