@@ -16,7 +16,7 @@ target_link_libraries(unit_case_loader_test PRIVATE sc_cases sc_core GTest::gtes
 sc_unit_test(unit_uniform_binder_test uniform_binder_test.cpp)
 target_link_libraries(unit_uniform_binder_test PRIVATE sc_binding sc_cases sc_core GTest::gtest_main)
 
-sc_unit_test(unit_compare_test compare_test.cpp)
+sc_unit_test(unit_compare_test compare_test.cpp render_compare_test.cpp)
 target_link_libraries(unit_compare_test PRIVATE sc_image sc_render sc_binding sc_cases sc_core GTest::gtest_main)
 
 sc_unit_test(unit_report_test report_test.cpp)
