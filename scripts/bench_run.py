@@ -10,7 +10,7 @@ golden decoded and compared pixel by pixel), and warm, interleaved. The per-phas
 medians printed last come from the last warm run's --json. Prints a Markdown
 table for docs/BENCHMARKS.md and the median per-phase times from --json.
 
-usage: scripts/bench_run.py [--cases 301] [--repeats 9] [--size 256]
+usage: scripts/bench_run.py [--cases 301] [--repeats 9] [--size 256] [--shadercheck BIN]
 """
 import argparse, json, os, shutil, statistics, subprocess, sys, tempfile, time, platform
 
@@ -52,11 +52,14 @@ def run(folder, files, cache, json_path=None):
 
 
 def main():
+    global SC
     ap = argparse.ArgumentParser()
     ap.add_argument("--cases", type=int, default=301)
     ap.add_argument("--repeats", type=int, default=9)
     ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--shadercheck", default=SC, help="the binary to time (default: build/shadercheck)")
     a = ap.parse_args()
+    SC = a.shadercheck
     tmp = tempfile.mkdtemp(prefix="sc_bench_")
     try:
         make_cases(tmp, a.cases, a.size)
