@@ -1,10 +1,7 @@
-// Renders a case to an image in a worker: build each object's program, bind its
-// uniforms, draw. The same steps as CaseRunner::run up to the comparison, which
-// the accuracy commands do themselves (against a golden, a reference render and
-// several comparators at once). Shader texts are cached per path for the
-// worker's lifetime: mutants live in files of their own.
+// Renders a case to an image in a worker (draw_case, as CaseRunner does); the
+// accuracy commands then compare it themselves (against a golden, a reference
+// render and several comparators at once). Mutants live in files of their own.
 #pragma once
-#include <map>
 #include <string>
 
 #include "cases/case_spec.h"
@@ -28,7 +25,6 @@ class CaseRenderer {
 
  private:
   Renderer& renderer_;
-  std::map<std::string, std::string> sources_;
 };
 
 }  // namespace sc
