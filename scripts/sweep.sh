@@ -17,5 +17,10 @@ export MESA_SHADER_CACHE_DIR=${MESA_SHADER_CACHE_DIR:-$BUILD/mesa-shader-cache}
   --csv docs/sweep.csv "$@"
 PY=python3
 /usr/bin/python3 -c 'import matplotlib' 2>/dev/null && PY=/usr/bin/python3
+if ! "$PY" -c 'import matplotlib' 2>/dev/null; then
+  echo "sweep.sh: docs/sweep.csv written; the chart needs matplotlib:" >&2
+  echo "  apt-get install --no-install-recommends python3-matplotlib   (then: $PY scripts/plot_sweep.py docs/sweep.csv docs/sweep.png)" >&2
+  exit 2
+fi
 "$PY" scripts/plot_sweep.py docs/sweep.csv docs/sweep.png
 echo "wrote docs/sweep.csv and docs/sweep.png"
