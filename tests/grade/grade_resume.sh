@@ -17,7 +17,10 @@ done
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null || true
 sleep 0.3
-pgrep -f "grade $A" >/dev/null && fail "a worker outlived the killed run"
+# Read /proc directly: procps (pgrep) is not on a minimal Debian.
+for f in /proc/[0-9]*/cmdline; do
+  if tr '\0' ' ' <"$f" 2>/dev/null | grep -qF "grade $A"; then fail "a worker outlived the killed run: $f"; fi
+done
 done_before=$(grep -c $'}\n' <(cat "$TMP/cut/journal.jsonl"; echo) || true)
 done_before=$(python3 -c 'import json,sys
 n=0
