@@ -159,9 +159,7 @@ std::vector<TIntermAggregate*> reachable_functions(TIntermNode* root) {
   return out;
 }
 
-GlobalUse global_use(TIntermNode* root) {
-  GlobalUse use;
-  // Which parameters of each user function are out/inout, to treat call arguments as writes.
+std::map<std::string, std::vector<bool>> out_parameters(TIntermNode* root) {
   std::map<std::string, std::vector<bool>> out_params;
   for (TIntermAggregate* fn : function_definitions(root)) {
     std::vector<bool> outs;
@@ -175,6 +173,13 @@ GlobalUse global_use(TIntermNode* root) {
         }
     out_params[fn->getName().c_str()] = outs;
   }
+  return out_params;
+}
+
+GlobalUse global_use(TIntermNode* root) {
+  GlobalUse use;
+  // Which parameters of each user function are out/inout, to treat call arguments as writes.
+  std::map<std::string, std::vector<bool>> out_params = out_parameters(root);
   for (TIntermAggregate* fn : reachable_functions(root)) {
     std::set<TIntermSymbol*> lvalues;
     walk(function_body(fn), [&](TIntermNode* n, const std::vector<TIntermNode*>&) {

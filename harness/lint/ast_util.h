@@ -36,6 +36,9 @@ bool constant_value(TIntermNode* node, double& out);
 // The definitions main() can reach through calls (main first). GL drops the rest, and
 // so do the use analyses below: a uniform read only by a function nobody calls is unused.
 std::vector<glslang::TIntermAggregate*> reachable_functions(TIntermNode* root);
+// Per user function (by mangled name): which parameters are out/inout, so a call's
+// arguments in those places count as writes.
+std::map<std::string, std::vector<bool>> out_parameters(TIntermNode* root);
 
 // How global variables are used by the function bodies of one stage: names that are
 // written (assigned, or passed as out/inout to a user function) and read.

@@ -138,19 +138,7 @@ class ReadBeforeWrite : public Rule {
   void check_stage(const StageUnit& unit, Findings& out) const override {
     TIntermNode* root = unit.root();
     if (!root) return;
-    std::map<std::string, std::vector<bool>> out_params;
-    for (TIntermAggregate* fn : function_definitions(root)) {
-      std::vector<bool> outs;
-      auto& seq = fn->getSequence();
-      if (!seq.empty())
-        if (auto* params = seq[0]->getAsAggregate())
-          for (TIntermNode* p : params->getSequence()) {
-            auto* t = p->getAsTyped();
-            TStorageQualifier q = t ? t->getQualifier().storage : EvqTemporary;
-            outs.push_back(q == EvqOut || q == EvqInOut);
-          }
-      out_params[fn->getName().c_str()] = outs;
-    }
+    std::map<std::string, std::vector<bool>> out_params = out_parameters(root);
     for (TIntermAggregate* fn : function_definitions(root)) {
       Walker w(unit, out, out_params);
       w.tracked_params(fn);
