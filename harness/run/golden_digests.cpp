@@ -110,11 +110,18 @@ Digest pixel_digest(const Image& img, bool as_8bit, bool* all_finite) {
     unsigned char codes[4096];  // hashed in chunks: no per-case allocation
     for (size_t i = 0; i < n; i += sizeof(codes)) {
       size_t m = std::min(sizeof(codes), n - i);
+      // Branch-free so the compiler vectorises it (this loop is most of what an
+      // identical case costs): the same codes as quantize_8bit_code, NaN -> 0.
+      unsigned bad = 0;
+      const float* px = img.pixels.data() + i;
       for (size_t j = 0; j < m; ++j) {
-        float v = img.pixels[i + j];
-        finite &= std::isfinite(v);
-        codes[j] = quantize_8bit_code(v);
+        float v = px[j];
+        bad |= !(v - v == 0.0f);  // NaN or +-Inf
+        float c = v > 0.0f ? v : 0.0f;
+        c = c < 1.0f ? c : 1.0f;
+        codes[j] = static_cast<unsigned char>(static_cast<int>(c * 255.0f + 0.5f));
       }
+      finite &= bad == 0;
       h.update(codes, m);
     }
   } else {
