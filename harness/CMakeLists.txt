@@ -19,8 +19,10 @@ add_library(sc_core STATIC
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC
+  cases/yaml_reader.cpp
   cases/case_loader.cpp)
-target_link_libraries(sc_cases PUBLIC sc_core PRIVATE yaml-cpp)
+# yaml-cpp is public for the loaders that build on cases/yaml_reader.h (assignments).
+target_link_libraries(sc_cases PUBLIC sc_core yaml-cpp)
 
 add_subdirectory(lint)
 

@@ -1,6 +1,6 @@
 #include "cases/case_loader.h"
 
-#include <yaml-cpp/yaml.h>
+#include "cases/yaml_reader.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,61 +17,9 @@ namespace sc {
 namespace {
 
 // Collects diagnostics while walking one document; every check reports and goes on.
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)), dir_(fs::path(file_).parent_path()) {}
-
-  Diagnostics diagnostics;
-
-  SourcePos pos(const YAML::Node& n) const {
-    YAML::Mark m = n.Mark();
-    // An empty value ("camera:" and nothing after it) carries the position of the
-    // next token, often on the next line: place it at its key instead.
-    if (n.IsNull())
-      for (const auto& [node, key_mark] : null_values_)
-        if (node.is(n)) m = key_mark;
-    if (m.line < 0) return {};
-    return {m.line + 1, m.column + 1};
-  }
-
-  void remember_null_values(const YAML::Node& map) {
-    for (auto it = map.begin(); it != map.end(); ++it)
-      if (it->second.IsNull()) null_values_.emplace_back(it->second, it->first.Mark());
-  }
-
-  void error(const YAML::Node& n, const std::string& key_path, const std::string& message,
-             const std::string& rule = "case-invalid") {
-    SourcePos p = pos(n);
-    diagnostics.push_back(make_error(file_, p.line, p.column, rule, key_path + ": " + message));
-  }
-
-  // Reports unknown keys (with a hint); returns false when `n` is not a map.
-  bool check_map(const YAML::Node& n, const std::string& key_path, const std::vector<std::string>& allowed) {
-    if (!n.IsMap()) {
-      error(n, key_path, "expected a mapping (key: value)", "case-type");
-      return false;
-    }
-    remember_null_values(n);
-    std::vector<std::pair<std::string, int>> seen;  // key, line
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      std::string key = it->first.Scalar();
-      auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& k) { return k.first == key; });
-      if (first != seen.end()) {
-        // yaml-cpp keeps both and n[key] sees only the first: the second would be ignored silently.
-        error(it->first, key_path.empty() ? key : key_path + "." + key,
-              "duplicate key '" + key + "' (first at line " + std::to_string(first->second) + ")", "case-duplicate");
-        continue;
-      }
-      seen.emplace_back(key, pos(it->first).line);
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string hint = closest_match(key, allowed);
-      std::string where = key_path.empty() ? key : key_path + "." + key;
-      error(it->first, where,
-            "unknown key '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
-            "case-unknown-key");
-    }
-    return true;
-  }
+  explicit Reader(std::string file) : YamlReader(file, "case"), dir_(fs::path(file).parent_path()) {}
 
   // Classifies a plain YAML scalar as a bool, an integer or a floating-point number.
   bool scalar(const YAML::Node& n, double& value, UniformValue::Scalar& kind) const {
@@ -356,7 +304,7 @@ class Reader {
 
   void document(const YAML::Node& root, CaseSpec& c) {
     if (!check_map(root, "", case_top_level_keys())) return;
-    c.name = fs::path(file_).stem().string();
+    c.name = fs::path(file()).stem().string();
     if (YAML::Node n = root["name"]) {
       if (!n.IsScalar() || n.Scalar().empty()) error(n, "name", "expected a non-empty string", "case-type");
       else c.name = n.Scalar();
@@ -427,9 +375,7 @@ class Reader {
   }
 
  private:
-  std::string file_;
   fs::path dir_;
-  std::vector<std::pair<YAML::Node, YAML::Mark>> null_values_;  // empty values and their keys' positions
 };
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The assignment YAML reader: the grade layer's only user of yaml-cpp, as the
 // case loader is the cases layer's. Every problem is reported with its position
 // and loading goes on, so one run shows all of them.
-#include <yaml-cpp/yaml.h>
+#include "cases/yaml_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -55,38 +55,9 @@ size_t Assignment::case_count() const {
 
 namespace {
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)), dir_(fs::path(file_).parent_path()) {}
-  Diagnostics diagnostics;
-
-  SourcePos pos(const YAML::Node& n) const {
-    YAML::Mark m = n.Mark();
-    if (m.line < 0) return {};
-    return {m.line + 1, m.column + 1};
-  }
-
-  void error(const YAML::Node& n, const std::string& key, const std::string& message,
-             const std::string& rule = "assignment-invalid") {
-    SourcePos p = pos(n);
-    diagnostics.push_back(make_error(file_, p.line, p.column, rule, key + ": " + message));
-  }
-
-  bool check_map(const YAML::Node& n, const std::string& key, const std::vector<std::string>& allowed) {
-    if (!n.IsMap()) {
-      error(n, key, "expected a mapping (key: value)", "assignment-type");
-      return false;
-    }
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      std::string k = it->first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-      std::string hint = closest_match(k, allowed);
-      error(it->first, key.empty() ? k : key + "." + k,
-            "unknown key '" + k + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
-            "assignment-unknown-key");
-    }
-    return true;
-  }
+  explicit Reader(std::string file) : YamlReader(file, "assignment"), dir_(fs::path(file).parent_path()) {}
 
   bool text(const YAML::Node& n, const std::string& key, std::string& out) {
     if (!n.IsScalar()) {
@@ -262,7 +233,7 @@ class Reader {
                               "exercises"}))
       return;
     if (YAML::Node v = root["name"]) text(v, "name", a.name);
-    if (a.name.empty()) a.name = fs::path(file_).stem().string();
+    if (a.name.empty()) a.name = fs::path(file()).stem().string();
     if (YAML::Node v = root["title"]) text(v, "title", a.title);
     if (a.title.empty()) a.title = a.name;
     if (YAML::Node v = root["expected"]) {
@@ -300,14 +271,13 @@ class Reader {
     for (const Exercise& e : a.exercises)
       for (const GradedCase& c : e.cases) {
         if (std::find(names.begin(), names.end(), c.spec.name) != names.end())
-          diagnostics.push_back(make_error(file_, c.pos.line, c.pos.column, "assignment-invalid",
+          diagnostics.push_back(make_error(file(), c.pos.line, c.pos.column, "assignment-invalid",
                                            "case '" + c.spec.name + "' is listed twice"));
         names.push_back(c.spec.name);
       }
   }
 
  private:
-  std::string file_;
   fs::path dir_;
 };
 

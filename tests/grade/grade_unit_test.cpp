@@ -119,6 +119,17 @@ TEST(Assignment, ReportsEveryProblemWithPositionAndHint) {
   EXPECT_NE(all.find("letters, digits"), std::string::npos) << all;
 }
 
+TEST(Assignment, DuplicateKeyIsAnErrorNotASilentOverride) {
+  // yaml-cpp keeps both keys and a lookup sees only the first: the shared reader reports it.
+  AssignmentLoad a = load_assignment_text("name: t\ntimeout: 5\ntimeout: 50\nexercises: []\n", "a.yaml");
+  EXPECT_FALSE(a.ok);
+  std::string all;
+  for (const Diagnostic& d : a.diagnostics) all += format(d) + "\n";
+  EXPECT_NE(all.find("a.yaml:3:1: error: timeout: duplicate key 'timeout' (first at line 2) [assignment-duplicate]"),
+            std::string::npos)
+      << all;
+}
+
 TEST(Journal, ReloadsAndDropsATornTail) {
   std::string path = temp_dir() + "/journal.jsonl";
   fs::remove(path);
