@@ -177,6 +177,14 @@ class Reader : public YamlReader {
       std::string name = prefix + it->first.Scalar();
       std::string path = key_path + "." + it->first.Scalar();
       const YAML::Node& v = it->second;
+      if (!it->first.IsScalar() || it->first.Scalar().empty()) {
+        error(it->first, key_path, "a uniform name must be non-empty text", "case-type");
+        continue;
+      }
+      if (v.IsMap() && v.size() == 0) {
+        error(v, path, "expected a value or struct members, got an empty mapping", "case-type");
+        continue;
+      }
       if (v.IsMap()) {
         uniforms(v, path, name + ".", out);
       } else if (v.IsSequence() && v.size() > 0 && v[0].IsMap()) {

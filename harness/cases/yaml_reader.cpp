@@ -36,6 +36,10 @@ bool YamlReader::check_map(const YAML::Node& n, const std::string& key_path,
   remember_null_values(n);
   std::vector<std::pair<std::string, int>> seen;  // key, line
   for (auto it = n.begin(); it != n.end(); ++it) {
+    if (!it->first.IsScalar()) {
+      error(it->first, key_path.empty() ? "(key)" : key_path, "a key must be plain text", rule("type"));
+      continue;
+    }
     std::string key = it->first.Scalar();
     std::string where = key_path.empty() ? key : key_path + "." + key;
     auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& k) { return k.first == key; });

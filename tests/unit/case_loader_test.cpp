@@ -212,6 +212,18 @@ TEST_F(CaseLoaderTest, DuplicateUniformThroughNesting) {
                    "uniform 'material.ambient' is bound twice (first at line 3)");
 }
 
+TEST_F(CaseLoaderTest, EmptyMappingAsUniformValueIsAnError) {
+  // Not silently "a struct with no members", which left the uniform unbound.
+  expect_one_error(kShaders + "uniforms:\n  lightPos: {}\n", "case-type", 3, 13, "uniforms.lightPos",
+                   "expected a value or struct members, got an empty mapping");
+}
+TEST_F(CaseLoaderTest, EmptyUniformNameIsAnError) {
+  expect_one_error(kShaders + "uniforms:\n  \"\": 3\n", "case-type", 3, 3, "uniforms",
+                   "a uniform name must be non-empty text");
+}
+TEST_F(CaseLoaderTest, KeyThatIsAListIsAnError) {
+  expect_one_error(kShaders + "? [a, b]\n: 1\n", "case-type", 2, 3, "(key)", "a key must be plain text");
+}
 TEST_F(CaseLoaderTest, DuplicateUniformKey) {
   expect_one_error(kShaders + "uniforms:\n  k: 1\n  k: 2\n", "case-duplicate", 4, 6, "uniforms.k",
                    "first at line 3");
