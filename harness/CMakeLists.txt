@@ -36,7 +36,8 @@ target_link_libraries(sc_binding PUBLIC sc_core sc_cases)
 add_library(sc_render STATIC
   render/scene.cpp
   render/cube_mesh.cpp
-  render/osmesa_renderer.cpp)
+  render/osmesa_renderer.cpp
+  render/make_renderer.cpp)
 target_link_libraries(sc_render PUBLIC sc_core sc_cases sc_binding PRIVATE glm::glm PkgConfig::OSMESA)
 target_compile_definitions(sc_render PRIVATE GL_GLEXT_PROTOTYPES)
 

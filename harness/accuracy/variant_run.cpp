@@ -115,7 +115,7 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
     const VariantJob& j = jobs[i];
     JobOutcome o;
     if (!state->cases && state->error.empty()) {
-      state->renderer = make_osmesa_renderer(state->error);
+      state->renderer = make_renderer(RendererConfig{}, state->error);
       if (state->renderer) state->cases = std::make_unique<CaseRenderer>(*state->renderer);
     }
     if (!state->cases) {

@@ -280,7 +280,7 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
       ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
       ::mallopt(M_ARENA_MAX, 2);
     }
-    renderer_ = make_osmesa_renderer(renderer_error_);
+    renderer_ = make_renderer(RendererConfig{}, renderer_error_);
   }
   ++served_;
   last_files_ = job.files;

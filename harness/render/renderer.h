@@ -73,7 +73,25 @@ class Renderer {
   virtual std::string describe() const = 0;
 };
 
-// Creates the OSMesa renderer; returns null and sets `error` if no context can be made.
-std::unique_ptr<Renderer> make_osmesa_renderer(std::string& error);
+// Which GL implementation draws, and how. Plain data: the CLI parses it
+// (`--renderer auto|osmesa|egl[:device N]`), workers build their renderer from it
+// after the fork. Driver and thread count are fields here, not environment
+// variables set by callers: make_renderer applies them (Mesa reads them when the
+// context is created) in the one process that draws.
+struct RendererConfig {
+  enum class Backend { automatic, osmesa, egl };
+  Backend backend = Backend::automatic;  // automatic: OSMesa if built in, else EGL
+  int device = -1;        // egl: index of an EGL device (EGL_EXT_platform_device); -1 = surfaceless
+  std::string driver;     // Gallium driver ("llvmpipe", "softpipe"); "" = Mesa's choice (or $GALLIUM_DRIVER)
+  int threads = -1;       // llvmpipe rasteriser threads; -1 = Mesa's choice (or $LP_NUM_THREADS)
+};
+
+// "auto", "osmesa", "egl", "egl:device N" (also "egl:N"). False with `error` set otherwise.
+bool parse_renderer_spec(const std::string& text, RendererConfig& out, std::string& error);
+// The spec text of a config ("egl:device 1"), as reports print it.
+std::string renderer_spec(const RendererConfig& config);
+
+// Creates the configured renderer; returns null and sets `error` if no context can be made.
+std::unique_ptr<Renderer> make_renderer(const RendererConfig& config, std::string& error);
 
 }  // namespace sc

@@ -122,7 +122,7 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   JobFn job = [&, state](size_t i) -> CaseResult {
     if (!state->runner && state->error.empty()) {
       if (!std::getenv("LP_NUM_THREADS")) ::setenv("LP_NUM_THREADS", lp_threads.c_str(), 1);
-      state->renderer = make_osmesa_renderer(state->error);
+      state->renderer = make_renderer(RendererConfig{}, state->error);
       if (state->renderer) state->runner = std::make_unique<CaseRunner>(*state->renderer, options.run);
     }
     if (!state->runner) {

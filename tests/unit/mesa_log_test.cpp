@@ -51,7 +51,7 @@ class MesaLog : public ::testing::Test {
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 1);
     std::string error;
-    renderer_ = make_osmesa_renderer(error).release();
+    renderer_ = make_renderer(RendererConfig{}, error).release();
     if (!renderer_) error_ = new std::string(error);
   }
   static void TearDownTestSuite() {

@@ -37,7 +37,7 @@ Renderer* renderer() {
   static std::unique_ptr<Renderer> r;
   static std::string error;
   if (!r && error.empty()) {
-    r = make_osmesa_renderer(error);
+    r = make_renderer(RendererConfig{}, error);
     if (!r && error.empty()) error = "unknown error";
   }
   return r.get();
