@@ -15,7 +15,10 @@ add_library(sc_core STATIC
   core/text_util.cpp
   core/tolerance.cpp
   core/mesa_log.cpp
-  core/digest.cpp)
+  core/digest.cpp
+  core/verdict.cpp
+  core/requirement.cpp
+  core/file_walk.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC
@@ -46,20 +49,29 @@ add_library(sc_image STATIC
   image/compare.cpp)
 target_link_libraries(sc_image PUBLIC sc_core PRIVATE OpenImageIO::OpenImageIO)
 
+# The result model (CaseResult) of the run layer, apart so that reports and the
+# lint-only front end can use it without linking a renderer or image code.
+add_library(sc_result STATIC
+  run/case_result.cpp)
+target_link_libraries(sc_result PUBLIC sc_core)
+
 add_library(sc_report STATIC
-  report/case_result.cpp
   report/result_json.cpp
   report/junit.cpp
   report/console.cpp)
-target_link_libraries(sc_report PUBLIC sc_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sc_report PUBLIC sc_core sc_result PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(sc_run STATIC
   run/draw_case.cpp
   run/case_runner.cpp
   run/golden_digests.cpp
+  run/golden_match.cpp
   run/worker_pool.cpp
+  run/worker_setup.cpp
+  run/interrupt.cpp
+  run/result_codec.cpp
   run/batch.cpp)
-target_link_libraries(sc_run PUBLIC sc_core sc_cases sc_render sc_image sc_report sc_lint)
+target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint)
 
 add_executable(shadercheck
   cli/main.cpp
@@ -78,8 +90,5 @@ target_link_libraries(shadercheck-engine PRIVATE sc_run CLI11::CLI11)
 
 # Later layers: each folder's CMakeLists.txt defines its library and adds its
 # command sources to shadercheck-engine (target_sources + target_link_libraries).
-foreach(layer accuracy grade)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+add_subdirectory(accuracy)
+add_subdirectory(grade)

@@ -7,7 +7,7 @@
 #include "cases/case_spec.h"
 #include "core/image.h"
 #include "render/renderer.h"
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc {
 

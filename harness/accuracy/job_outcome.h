@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc {
 

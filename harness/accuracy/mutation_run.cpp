@@ -113,6 +113,7 @@ MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOp
   }
   VariantRunOptions vo;
   vo.pool = options.pool;
+  vo.setup = options.setup;
   std::vector<JobOutcome> outcomes = run_variant_jobs(specs, variants, jobs, vo, nullptr);
   fs::remove_all(dir, ec);
 

@@ -13,6 +13,7 @@
 #include "cases/case_spec.h"
 #include "core/diagnostic.h"
 #include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace sc {
 
@@ -39,6 +40,7 @@ struct MutationReport {
 
 struct MutationOptions {
   PoolOptions pool;
+  WorkerSetup setup;  // the workers' renderer (driver) and limits
   std::vector<std::string> only;  // limit to these shader files (file names or paths); empty = all
 };
 

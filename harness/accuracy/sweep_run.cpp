@@ -132,6 +132,7 @@ SweepResult run_sweep(const SweepOptions& options, const SweepProgress& progress
   out.jobs = jobs.size();
   VariantRunOptions vo;
   vo.pool = options.pool;
+  vo.setup = options.setup;
   vo.golden_from_reference = true;
   vo.steady_timing = true;
   std::vector<JobOutcome> outcomes = run_variant_jobs(specs, variants, jobs, vo, progress);

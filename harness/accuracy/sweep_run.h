@@ -11,6 +11,7 @@
 #include "accuracy/comparators.h"
 #include "core/diagnostic.h"
 #include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace sc {
 
@@ -21,6 +22,7 @@ struct SweepOptions {
   std::string corpus_root = "tests/accuracy/corpus";  // <example>/{pass,equivalent,fail}/
   int mutant_stride = 1;                            // keep every Nth mutant (bounds the run time)
   PoolOptions pool;
+  WorkerSetup setup;  // the workers' renderer (driver) and limits
 };
 
 struct SweepRow {

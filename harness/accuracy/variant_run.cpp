@@ -12,6 +12,7 @@
 #include "accuracy/comparators.h"
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "run/golden_match.h"
 
 namespace fs = std::filesystem;
 
@@ -25,8 +26,8 @@ struct Reference {
   CaseRender render;
   Image quantised;
   std::vector<Image> goldens;  // what the job compares with: the case passes if any passes
+  std::vector<bool> golden_is_8bit;
   Tolerance tolerance;
-  bool golden_is_8bit = true;
   double golden_ms = 0;  // decoding that golden from a PNG file
   std::string error;
 };
@@ -37,7 +38,8 @@ bool same_pixels(const Image& a, const Image& b) {
 }
 
 struct WorkerState {
-  std::unique_ptr<Renderer> renderer;
+  explicit WorkerState(const RendererConfig& c) : renderer(c) {}
+  WorkerRenderer renderer;
   std::unique_ptr<CaseRenderer> cases;
   std::string error;
   std::map<std::pair<size_t, int>, Reference> references;
@@ -67,6 +69,7 @@ Reference make_reference(CaseRenderer& cr, const Renderer& renderer, const CaseS
     }
     auto t0 = Clock::now();
     ref.goldens.emplace_back();
+    ref.golden_is_8bit.push_back(true);
     bool ok = read_image(tmp, ref.goldens.back(), why);
     ref.golden_ms = ms_since(t0);
     std::error_code ec;
@@ -74,16 +77,11 @@ Reference make_reference(CaseRenderer& cr, const Renderer& renderer, const CaseS
     if (!ok) ref.error = why;
     return ref;
   }
-  // The goldens `run` accepts on this renderer (CaseRunner::candidates): the main one and
-  // the alternates without a renderer or whose renderer text the fingerprint contains.
-  const std::string fingerprint = renderer.describe();
-  std::vector<std::string> paths = {spec.golden};
-  for (const AlternateGolden& a : spec.alternates)
-    if (a.renderer.empty() || fingerprint.find(a.renderer) != std::string::npos) paths.push_back(a.path);
-  ref.golden_is_8bit = image_format_of(spec.golden) == ImageFormat::png;
-  for (const std::string& p : paths) {
+  // The goldens `run` accepts on this renderer, in its order.
+  for (const GoldenCandidate& g : golden_candidates(spec, renderer.describe())) {
     ref.goldens.emplace_back();
-    if (!read_image(p, ref.goldens.back(), why)) {
+    ref.golden_is_8bit.push_back(g.is8);
+    if (!read_image(g.path, ref.goldens.back(), why)) {
       ref.error = why;
       return ref;
     }
@@ -110,18 +108,19 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
                                          const std::vector<VariantJob>& jobs, const VariantRunOptions& options,
                                          const VariantProgress& progress) {
   // Built lazily in each worker, after the fork (GL threads do not survive fork).
-  auto state = std::make_shared<WorkerState>();
+  auto state = std::make_shared<WorkerState>(options.setup.renderer);
+  PoolOptions pool = options.pool;
+  pool.worker_setup = worker_setup_hook(options.setup);
   JobFn job = [&, state](size_t i) -> CaseResult {
     const VariantJob& j = jobs[i];
     JobOutcome o;
-    if (!state->cases && state->error.empty()) {
-      state->renderer = make_renderer(RendererConfig{}, state->error);
-      if (state->renderer) state->cases = std::make_unique<CaseRenderer>(*state->renderer);
-    }
-    if (!state->cases) {
-      o.message = "cannot render: " + state->error;
+    std::string why;
+    Renderer* gl = state->renderer.get(why);
+    if (!gl) {
+      o.message = "cannot render: " + why;
       return to_case_result(o);
     }
+    if (!state->cases) state->cases = std::make_unique<CaseRenderer>(*gl);
     CaseSpec spec = specs[j.case_index];
     if (j.size > 0) spec.width = spec.height = j.size;
     // Jobs come size by size: drop the previous size's references (48 MB a case at 1024).
@@ -129,7 +128,7 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
     auto key = std::make_pair(j.case_index, j.size);
     auto it = state->references.find(key);
     if (it == state->references.end())
-      it = state->references.emplace(key, make_reference(*state->cases, *state->renderer, spec, options.golden_from_reference, j.case_index)).first;
+      it = state->references.emplace(key, make_reference(*state->cases, *gl, spec, options.golden_from_reference, j.case_index)).first;
     const Reference& ref = it->second;
     if (!ref.error.empty()) {
       o.message = ref.error;
@@ -148,18 +147,11 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
     }
     o.identical = same_pixels(mine.image, ref.render.image);
     o.identical_8bit = o.identical || same_pixels(quantize_8bit(mine.image), ref.quantised);
-    Comparison c;
-    for (const Image& g : ref.goldens) {
-      c = compare_images(mine.image, g, ref.tolerance, ref.golden_is_8bit);
-      if (c.outcome == CompareOutcome::pass) break;
-    }
-    o.message = c.message;
-    switch (c.outcome) {
-      case CompareOutcome::pass: o.verdict = Verdict::pass; break;
-      case CompareOutcome::fail: o.verdict = Verdict::fail; break;
-      case CompareOutcome::nonfinite: o.verdict = Verdict::nonfinite; break;
-      case CompareOutcome::error: o.verdict = Verdict::error; break;
-    }
+    std::vector<ExpectedImage> expected;
+    for (size_t k = 0; k < ref.goldens.size(); ++k) expected.push_back({&ref.goldens[k], ref.golden_is_8bit[k]});
+    GoldenMatch m = match_images(expected, mine.image, ref.tolerance);
+    o.message = m.message;
+    o.verdict = m.verdict;
     if (options.golden_from_reference) {
       for (ComparatorKind k : all_comparators()) {
         ComparatorVerdict v = run_comparator(k, mine.image, ref.goldens.front());
@@ -177,7 +169,7 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
   };
   std::vector<JobOutcome> out(jobs.size());
   size_t done = 0;
-  run_pool(jobs.size(), options.pool, job, skeleton, [&](size_t i, CaseResult&& r) {
+  run_pool(jobs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     out[i] = from_case_result(r);
     if (out[i].message.empty()) out[i].message = r.message;
     if (progress) progress(++done, jobs.size());

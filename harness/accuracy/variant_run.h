@@ -12,6 +12,7 @@
 #include "accuracy/job_outcome.h"
 #include "cases/case_spec.h"
 #include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace sc {
 
@@ -31,6 +32,7 @@ struct VariantJob {
 
 struct VariantRunOptions {
   PoolOptions pool;
+  WorkerSetup setup;  // renderer (driver) and limits of the workers
   // false: the case's golden file and tolerance (mutate). true: the reference shaders'
   // render at the job's size, quantised as a PNG golden holds it (sweep), and every comparator.
   bool golden_from_reference = false;

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <set>
 
+#include "core/file_walk.h"
+#include "core/requirement.h"
 #include "core/text_util.h"
 
 namespace fs = std::filesystem;
@@ -380,6 +382,57 @@ class Reader : public YamlReader {
       if (c.golden.empty()) error(n, "alternates", "alternates need a main 'golden' too", "case-missing-key");
     }
     if (YAML::Node n = root["tolerance"]) tolerance(n, c.tolerance);
+    if (YAML::Node n = root["expect"]) expectation(n, c.expect);
+    if (YAML::Node n = root["requires"]) requirements(n, c.requires);
+  }
+
+  // expect: fail | pass | {verdict: fail, on: "softpipe", reason: "..."}
+  void expectation(const YAML::Node& n, Expectation& e) {
+    e.pos = pos(n);
+    auto verdict = [&](const YAML::Node& v, const std::string& key) {
+      if (!v.IsScalar() || (v.Scalar() != "fail" && v.Scalar() != "pass")) {
+        error(v, key, "expected 'fail' or 'pass', got " + describe(v), "case-value");
+        return;
+      }
+      e.fail = v.Scalar() == "fail";
+    };
+    if (n.IsScalar()) {
+      verdict(n, "expect");
+      return;
+    }
+    if (!check_map(n, "expect", {"verdict", "on", "reason"})) return;
+    if (n["verdict"]) verdict(n["verdict"], "expect.verdict");
+    else error(n, "expect", "missing required key 'verdict'", "case-missing-key");
+    for (const char* key : {"on", "reason"}) {
+      YAML::Node v = n[key];
+      if (!v) continue;
+      if (!v.IsScalar() || v.Scalar().empty()) {
+        error(v, std::string("expect.") + key, "expected a non-empty string", "case-type");
+        continue;
+      }
+      (std::string(key) == "on" ? e.on : e.reason) = v.Scalar();
+    }
+  }
+
+  // requires: [egl, GL_ARB_gpu_shader_fp64, "gl >= 4.0"]
+  void requirements(const YAML::Node& n, std::vector<Requirement>& out) {
+    std::vector<YAML::Node> items;
+    if (n.IsScalar()) items.push_back(n);
+    else if (n.IsSequence()) for (size_t i = 0; i < n.size(); ++i) items.push_back(n[i]);
+    else {
+      error(n, "requires", "expected a list of requirements (backends, GL extensions, 'gl >= X.Y')", "case-type");
+      return;
+    }
+    for (size_t i = 0; i < items.size(); ++i) {
+      const YAML::Node& v = items[i];
+      const std::string key = n.IsScalar() ? "requires" : "requires[" + std::to_string(i) + "]";
+      std::string why;
+      if (!v.IsScalar() || !valid_requirement(v.Scalar(), why)) {
+        error(v, key, v.IsScalar() ? why : "expected a string", "case-value");
+        continue;
+      }
+      out.push_back(Requirement{v.Scalar(), pos(v)});
+    }
   }
 
  private:
@@ -388,10 +441,17 @@ class Reader : public YamlReader {
 
 }  // namespace
 
+bool is_known_config_file(const std::string& path) {
+  static const char* const names[] = {"action.yml", "action.yaml", "docker-compose.yml", "docker-compose.yaml",
+                                      "compose.yml", "compose.yaml", "mkdocs.yml", "codecov.yml"};
+  const std::string n = fs::path(path).filename().string();
+  return std::any_of(std::begin(names), std::end(names), [&](const char* k) { return n == k; });
+}
+
 const std::vector<std::string>& case_top_level_keys() {
   static const std::vector<std::string> keys = {"name",    "description", "shaders", "size",   "camera",
                                                 "model",   "uniforms",    "objects", "clear",  "golden",
-                                                "alternates", "tolerance"};
+                                                "alternates", "tolerance", "expect", "requires"};
   return keys;
 }
 
@@ -442,14 +502,10 @@ std::vector<std::string> find_case_files(const std::vector<std::string>& paths, 
   for (const auto& p : paths) {
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
-      std::vector<std::string> found;
-      for (fs::recursive_directory_iterator it(p, fs::directory_options::skip_permission_denied, ec), end;
-           !ec && it != end; it.increment(ec)) {
-        if (!it->is_regular_file(ec)) continue;
-        std::string ext = it->path().extension().string();
-        if (ext == ".yaml" || ext == ".yml") found.push_back(it->path().lexically_normal().string());
-      }
-      std::sort(found.begin(), found.end());
+      std::vector<std::string> found = walk_files(p, [](const std::string& f) {
+        std::string ext = fs::path(f).extension().string();
+        return (ext == ".yaml" || ext == ".yml") && !is_known_config_file(f);
+      });
       if (found.empty())
         diagnostics.push_back(make_warning(p, 0, 0, "no-cases", "no *.yaml case files in this folder"));
       files.insert(files.end(), found.begin(), found.end());

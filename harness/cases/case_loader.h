@@ -1,4 +1,6 @@
-// YAML case files -> CaseSpec. The only place in shadercheck that includes yaml-cpp.
+// YAML case files -> CaseSpec. yaml-cpp stays behind cases/yaml_reader.h, which only
+// loaders include (this one and grade/assignment_loader.cpp; lint/config.cpp reads
+// its config file with yaml-cpp directly).
 #pragma once
 #include <optional>
 #include <string>
@@ -20,8 +22,12 @@ CaseLoad load_case_file(const std::string& path);
 // Same, from text already in memory (`path` names it in messages and anchors paths).
 CaseLoad load_case_text(const std::string& text, const std::string& path);
 
-// Expands case files and folders (recursively, *.yaml and *.yml, sorted) into case
-// files; a path that does not exist is an error diagnostic.
+// Expands case files and folders (recursively, *.yaml and *.yml, sorted; dotfiles
+// and known tools' files skipped, core/file_walk.h) into case files; a path that
+// does not exist is an error diagnostic. A file named explicitly is always taken.
+// YAML files of other tools that live beside cases (action.yml, compose.yaml, ...).
+bool is_known_config_file(const std::string& path);
+
 std::vector<std::string> find_case_files(const std::vector<std::string>& paths, Diagnostics& diagnostics);
 
 // The keys a case file may use at its top level (for docs and "did you mean").

@@ -69,6 +69,26 @@ struct AlternateGolden {
   SourcePos pos;
 };
 
+// `expect: fail` (lit's XFAIL): the case is known not to pass, e.g. a driver bug.
+// A case that then does not pass is `xfail` (not a failure); one that passes is
+// `xpass` (a failure: the mark is stale). `on`, when set, limits the mark to
+// renderers whose fingerprint contains it, like an alternate golden's `renderer`.
+struct Expectation {
+  bool fail = false;
+  std::string on;
+  std::string reason;
+  SourcePos pos;
+};
+
+// `requires:` what a renderer must offer for the case to run at all; a case
+// whose requirement is missing is `unsupported` (not run, not a failure).
+// Each item is a backend ("osmesa", "egl"), a GL extension ("GL_ARB_gpu_shader_fp64")
+// or a minimum GL version ("gl >= 4.0").
+struct Requirement {
+  std::string text;
+  SourcePos pos;
+};
+
 struct CaseSpec {
   std::string file;         // the case file, as found
   std::string name;
@@ -81,6 +101,8 @@ struct CaseSpec {
   SourcePos golden_pos;
   std::vector<AlternateGolden> alternates;  // the case passes if any applicable golden passes
   Tolerance tolerance;
+  Expectation expect;
+  std::vector<Requirement> requires;
 };
 
 }  // namespace sc

@@ -7,12 +7,14 @@
 #include <set>
 #include <thread>
 
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 #include "report/console.h"
 #include "report/junit.h"
 #include "report/result_json.h"
 #include "run/golden_digests.h"
+#include "run/interrupt.h"
 
 namespace sc {
 
@@ -31,6 +33,7 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
   app.add_option("--json", cli.json_path, "write a JSON report to FILE");
   app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE");
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
+  add_renderer_option(app, o.setup.renderer);
 }
 
 bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
@@ -53,14 +56,18 @@ namespace {
 // Re-renders every case on another Gallium driver (e.g. softpipe, which has no
 // 65535-iteration loop cap and no JIT) and marks each case whose verdict differs:
 // a warning on the case, and the case no longer passes. The parent holds no GL
-// context, so the workers forked for the second pass pick the driver up.
+// context, so the workers forked for the second pass make their own.
 void cross_check(const BatchCli& cli, BatchResult& batch) {
   BatchOptions second = cli.options;
   second.lint = false;
   second.run.out_dir.clear();
   second.pool.timeout_s *= 30;  // softpipe draws 20-30x slower than llvmpipe
-  ::setenv("GALLIUM_DRIVER", cli.cross_check.c_str(), 1);
+  second.setup.renderer.driver = cli.cross_check;
   BatchResult other = run_batch(second, [](const CaseResult&, int, int) {});
+  if (other.interrupted) {
+    batch.interrupted = true;
+    return;
+  }
   int flips = 0;
   for (size_t i = 0; i < batch.results.size() && i < other.results.size(); ++i) {
     CaseResult& a = batch.results[i];
@@ -83,6 +90,9 @@ void cross_check(const BatchCli& cli, BatchResult& batch) {
 }  // namespace
 
 int run_batch_cli(BatchCli& cli, const char* command) {
+  // Ctrl-C or SIGTERM mid-batch: the workers are stopped, the reports are written
+  // for what finished (the rest `interrupted`), and the exit status is 130.
+  InterruptScope interrupts;
   cli.options.run.cache_dir = GoldenDigests::default_dir();
   std::set<std::string> seen;
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
@@ -94,7 +104,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   for (const auto& d : batch.problems) std::cerr << format(d) << "\n";
   if (has_errors(batch.problems)) return to_int(ExitStatus::usage);
 
-  if (!cli.cross_check.empty()) cross_check(cli, batch);
+  if (!cli.cross_check.empty() && !batch.interrupted) cross_check(cli, batch);
   if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
     for (const auto& f : refresh_digest_sidecars(batch.goldens)) std::cout << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);
@@ -106,7 +116,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
     report_failed = true;
   }
   if (!cli.junit_path.empty() &&
-      !write_file_atomic(cli.junit_path, run_report_junit(batch.results, summary, command), &why)) {
+      !write_file_atomic(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), &why)) {
     std::cerr << cli.junit_path << ": error: cannot write the JUnit report: " << why << "\n";
     report_failed = true;
   }
@@ -114,14 +124,10 @@ int run_batch_cli(BatchCli& cli, const char* command) {
     std::cerr << "shadercheck " << command << ": error: no cases found\n";
     return to_int(ExitStatus::usage);
   }
-  if (report_failed) return to_int(ExitStatus::usage);
-  bool any_error = false, any_fail = false;
-  for (const auto& r : batch.results) {
-    if (r.verdict == Verdict::error) any_error = true;
-    else if (r.verdict != Verdict::pass) any_fail = true;
-  }
-  if (any_error) return to_int(ExitStatus::usage);
-  return to_int(any_fail ? ExitStatus::failed : ExitStatus::ok);
+  ExitStatus status = exit_status_of(batch.results);
+  if (batch.interrupted) status = ExitStatus::interrupted;
+  if (report_failed) status = worse(status, ExitStatus::usage);
+  return to_int(status);
 }
 
 }  // namespace sc

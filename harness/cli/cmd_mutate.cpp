@@ -94,10 +94,9 @@ int cmd_mutate(int argc, char** argv) {
     for (const auto& d : p) std::cerr << format(d) << "\n";
     return to_int(has_errors(p) ? ExitStatus::usage : ExitStatus::ok);
   }
-  // Read by Mesa when each worker creates its context.
-  if (!driver.empty()) ::setenv("GALLIUM_DRIVER", driver.c_str(), 1);
   MutationOptions options;
   options.pool = pool;
+  options.setup.renderer.driver = driver;
   options.only = only;
   MutationReport r = run_mutation(specs, options);
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";

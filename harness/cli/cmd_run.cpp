@@ -15,9 +15,7 @@ int cmd_run(int argc, char** argv) {
                  "cases whose verdict differs");
   bool no_lint = false;
   app.add_flag("--no-lint", no_lint, "do not lint the cases' shaders (lint findings are reported, never change a verdict)");
-  app.footer(
-      "Exit status: 0 every case passed; 1 some case did not pass (fail, nonfinite, compile_error,\n"
-      "link_error, timeout, crash); 2 usage error, invalid case file or set-up error (verdict error).");
+  app.footer(exit_status_footer());
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.run.mode = RunMode::check;

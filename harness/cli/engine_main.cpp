@@ -1,31 +1,11 @@
-// `shadercheck-engine`: the commands that render (kCommands entries with
-// in_engine = true). Started by `shadercheck` with the same arguments; usable
-// directly too.
+// `shadercheck-engine`: runs the commands whose handlers it links (every
+// Binary::engine row of kCommands). Started by `shadercheck` with the same
+// arguments; usable directly too.
 #include <iostream>
 #include <string>
 
 #include "cli/commands.h"
 #include "core/exit_status.h"
-
-namespace {
-
-struct EngineHandler {
-  const char* name;
-  sc::CommandHandler handler;
-};
-
-// One line per rendering command; the names match kCommands.
-const EngineHandler kHandlers[] = {
-    {"run", sc::cmd_run},
-    {"bless", sc::cmd_bless},
-    {"render", sc::cmd_render},
-    {"grade", sc::cmd_grade},
-    {"verify-golden", sc::cmd_verify_golden},
-    {"mutate", sc::cmd_mutate},
-    {"sweep", sc::cmd_sweep},
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace sc;
@@ -33,10 +13,9 @@ int main(int argc, char** argv) {
     std::cerr << top_level_help("shadercheck");
     return to_int(ExitStatus::usage);
   }
-  std::string name = argv[1];
-  for (const EngineHandler& h : kHandlers)
-    if (name == h.name) return h.handler(argc - 1, argv + 1);
-  std::cerr << "shadercheck-engine: error: '" << name << "' is not a rendering command\n\n"
+  const CommandInfo* cmd = find_command(argv[1]);
+  if (cmd && cmd->binary == Binary::engine && cmd->handler) return cmd->handler(argc - 1, argv + 1);
+  std::cerr << "shadercheck-engine: error: '" << argv[1] << "' is not a rendering command\n\n"
             << top_level_help("shadercheck");
   return to_int(ExitStatus::usage);
 }

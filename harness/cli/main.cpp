@@ -1,8 +1,9 @@
-// `shadercheck`: the thin front end. Lint runs here; commands that render are
-// handed to `shadercheck-engine` by exec, keeping this binary's start-up free of
-// OpenImageIO and GL.
+// `shadercheck`: the thin front end. Commands whose handler this executable
+// links (lint) run here; the others are handed to `shadercheck-engine` by exec,
+// keeping this binary's start-up free of OpenImageIO and GL.
 #include <unistd.h>
 
+#include <cerrno>
 #include <climits>
 #include <cstring>
 #include <iostream>
@@ -32,26 +33,44 @@ int main(int argc, char** argv) {
     std::cerr << top_level_help("shadercheck");
     return to_int(ExitStatus::usage);
   }
-  std::string name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") {
+  std::vector<char*> args(argv, argv + argc);
+  std::string name = args[1];
+  if (name == "--help" || name == "-h" || (name == "help" && argc == 2)) {
     std::cout << top_level_help("shadercheck");
     return to_int(ExitStatus::ok);
   }
-  if (name == "--version") {
-    std::cout << "shadercheck 0.1.0\n";
+  if (name == "--version" || name == "-V") {
+    std::cout << "shadercheck " << kVersion << "\n";
     return to_int(ExitStatus::ok);
+  }
+  if (name == "help" && argc == 3 && std::string(args[2]) == "verdicts") {
+    std::cout << verdicts_markdown();
+    return to_int(ExitStatus::ok);
+  }
+  if (name == "help" && argc == 3 && std::string(args[2]) == "exit-status") {
+    std::cout << exit_status_markdown();
+    return to_int(ExitStatus::ok);
+  }
+  // `help CMD` is `CMD --help`.
+  static char help_flag[] = "--help";
+  if (name == "help") {
+    args.erase(args.begin() + 1);
+    args.resize(3);
+    args[2] = help_flag;
+    name = args[1];
   }
   const CommandInfo* cmd = find_command(name);
   if (!cmd) {
-    std::cerr << "shadercheck: error: unknown command '" << name << "'\n\n" << top_level_help("shadercheck");
+    std::string hint = closest_command(name);
+    std::cerr << "shadercheck: error: unknown command '" << name << "'"
+              << (hint.empty() ? "" : "; did you mean '" + hint + "'?") << "\n\n"
+              << top_level_help("shadercheck");
     return to_int(ExitStatus::usage);
   }
-  if (!cmd->in_engine) return cmd_lint(argc - 1, argv + 1);
+  if (cmd->handler) return cmd->handler(static_cast<int>(args.size()) - 1, args.data() + 1);
 
   std::string engine = engine_path();
-  std::vector<char*> args;
-  args.push_back(const_cast<char*>(engine.c_str()));
-  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  args[0] = const_cast<char*>(engine.c_str());
   args.push_back(nullptr);
   ::execv(engine.c_str(), args.data());
   std::cerr << "shadercheck: error: cannot start " << engine << ": " << std::strerror(errno) << "\n";

@@ -1,5 +1,7 @@
 #include "core/text_util.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -78,9 +80,10 @@ std::string trim(const std::string& s) {
 
 namespace sc {
 
-std::string valid_utf8(const std::string& s) {
+std::string valid_utf8(const std::string& s, size_t* first_bad) {
   std::string out;
   out.reserve(s.size());
+  if (first_bad) *first_bad = std::string::npos;
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   const size_t n = s.size();
   for (size_t i = 0; i < n;) {
@@ -99,11 +102,23 @@ std::string valid_utf8(const std::string& s) {
       out.append(s, i, len);
       i += len;
     } else {
+      if (first_bad && *first_bad == std::string::npos) *first_bad = i;
       out += "\xEF\xBF\xBD";
       ++i;
     }
   }
   return out;
+}
+
+std::string safe_file_stem(const std::string& name, const std::string& fallback, size_t max) {
+  std::string s;
+  for (char ch : name) {
+    auto c = static_cast<unsigned char>(ch);
+    s += (std::isalnum(c) || ch == '-' || ch == '_' || ch == '.') ? ch : '_';
+  }
+  while (!s.empty() && s[0] == '.') s.erase(0, 1);
+  if (s.size() > max) s.resize(max);
+  return s.empty() ? fallback : s;
 }
 
 std::string xml_escape(const std::string& raw) {

@@ -20,12 +20,19 @@ bool write_file_atomic(const std::string& path, const std::string& data, std::st
 
 std::string trim(const std::string& s);
 
-// `s` with every byte sequence that is not valid UTF-8 replaced by U+FFFD.
-std::string valid_utf8(const std::string& s);
+// `s` with every byte sequence that is not valid UTF-8 (overlong forms and
+// surrogates included) replaced by U+FFFD; `first_bad`, when given, gets the
+// offset of the first such byte (npos if none).
+std::string valid_utf8(const std::string& s, size_t* first_bad = nullptr);
 
-// Text for an XML attribute or element of a UTF-8 document: markup characters as
-// entities, line breaks and tabs as character references, other control
-// characters (which XML 1.0 forbids) as '?', invalid UTF-8 as U+FFFD.
-std::string xml_escape(const std::string& s);  // trims surrounding white space
+// Text for an XML or HTML attribute or element of a UTF-8 document: markup
+// characters as entities, line breaks and tabs as character references, other
+// control characters (which XML 1.0 forbids) as '?', invalid UTF-8 as U+FFFD.
+std::string xml_escape(const std::string& s);
+
+// `name` as a file name stem: letters, digits, '-', '_' and '.' kept, anything
+// else '_', no leading dots (never hidden, never ".."), at most `max` bytes;
+// `fallback` when nothing is left.
+std::string safe_file_stem(const std::string& name, const std::string& fallback = "case", size_t max = 80);
 
 }  // namespace sc

@@ -1,12 +1,8 @@
 #include "grade/grade_job.h"
 
-#include <malloc.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <thread>
 
 #include <chrono>
 #include <cmath>
@@ -16,10 +12,8 @@
 #include "core/text_util.h"
 #include "image/compare.h"
 #include "image/image_io.h"
-#include "run/draw_case.h"
-#ifdef SC_GRADE_HAVE_LINT
 #include "lint/lint.h"
-#endif
+#include "run/draw_case.h"
 
 namespace fs = std::filesystem;
 
@@ -33,10 +27,10 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 // Everything that goes back to the parent must be valid UTF-8 (the JSON writer
 // throws otherwise), and compiler messages quote the student's bytes.
 void clean_strings(CaseResult& r) {
-  r.message = clean_utf8(r.message);
+  r.message = valid_utf8(r.message);
   for (Diagnostic& d : r.diagnostics) {
-    d.message = clean_utf8(d.message);
-    d.file = clean_utf8(d.file);
+    d.message = valid_utf8(d.message);
+    d.file = valid_utf8(d.file);
   }
 }
 
@@ -125,20 +119,11 @@ void describe_difference(const Image& theirs, const Image& want, const CaseSpec&
 }  // namespace
 
 struct GradeWorker::LintState {
-#ifdef SC_GRADE_HAVE_LINT
   std::unique_ptr<lint::Linter> linter;
-#endif
 };
 
-bool lint_available() {
-#ifdef SC_GRADE_HAVE_LINT
-  return true;
-#else
-  return false;
-#endif
-}
-
-GradeWorker::GradeWorker(int jobs) : jobs_(jobs), lint_(std::make_unique<LintState>()) {}
+GradeWorker::GradeWorker(RendererConfig renderer)
+    : renderer_(std::move(renderer)), lint_(std::make_unique<LintState>()) {}
 GradeWorker::~GradeWorker() = default;
 
 CaseResult GradeWorker::run(const JobSpec& job) {
@@ -150,9 +135,9 @@ CaseResult GradeWorker::run(const JobSpec& job) {
       // Out of address space under the memory limit: maybe this submission, maybe
       // what the worker accumulated. Once more with nothing cached decides.
       renderer_.reset();
+      gl_ = nullptr;
       references_.clear();
       goldens_.clear();
-      tried_ = false;
       r = job.graded ? run_case(job) : run_lint(job);
     }
   } catch (const std::bad_alloc&) {
@@ -187,7 +172,7 @@ bool GradeWorker::render_spec(const CaseSpec& spec, const StageFile* vertex, con
     main.fragment = &fs_src;
   }
   const size_t before = r.diagnostics.size();
-  if (draw_case(*renderer_, spec, main, out, r)) return true;
+  if (draw_case(*gl_, spec, main, out, r)) return true;
   // A uniform of the wrong type is the submission's fault, not the case file's.
   bool interface_error = false;
   for (size_t i = before; i < r.diagnostics.size(); ++i)
@@ -202,10 +187,11 @@ bool GradeWorker::render_spec(const CaseSpec& spec, const StageFile* vertex, con
   return false;
 }
 
-bool GradeWorker::expected(const JobSpec& job, std::vector<Expected>& out, CaseResult& r) {
+bool GradeWorker::check(const JobSpec& job, const Image& theirs, GoldenMatch& m, std::string& label, bool& is8,
+                        CaseResult& r) {
   const CaseSpec& spec = job.graded->spec;
-  auto t0 = Clock::now();
   if (job.reference) {
+    auto t0 = Clock::now();
     auto it = references_.find(spec.name);
     if (it == references_.end()) {
       CaseResult ref;
@@ -217,34 +203,23 @@ bool GradeWorker::expected(const JobSpec& job, std::vector<Expected>& out, CaseR
       }
       it = references_.emplace(spec.name, std::move(img)).first;
     }
-    out.push_back({"", it->second, false});
+    r.phases.golden = ms_since(t0);
+    m = match_images({ExpectedImage{&it->second, false}}, theirs, spec.tolerance);
+    label.clear();
+    is8 = false;
   } else {
-    // Same order as CaseRunner::candidates: this renderer's own goldens, the main
-    // one, then the other alternates.
-    std::vector<std::pair<std::string, std::string>> paths;  // (label, path)
-    const std::string fingerprint = renderer_->describe();
-    for (size_t i = 0; i < spec.alternates.size(); ++i)
-      if (!spec.alternates[i].renderer.empty() && fingerprint.find(spec.alternates[i].renderer) != std::string::npos)
-        paths.push_back({"alt" + std::to_string(i + 1), spec.alternates[i].path});
-    paths.push_back({"", spec.golden});
-    for (size_t i = 0; i < spec.alternates.size(); ++i)
-      if (spec.alternates[i].renderer.empty()) paths.push_back({"alt" + std::to_string(i + 1), spec.alternates[i].path});
-    for (const auto& [label, path] : paths) {
-      auto it = goldens_.find(path);
-      if (it == goldens_.end()) {
-        Image img;
-        std::string why;
-        if (!read_image(path, img, why)) {
-          r.verdict = Verdict::error;
-          r.message = "the expected image cannot be read (" + why + "): tell your instructor";
-          return false;
-        }
-        it = goldens_.emplace(path, std::move(img)).first;
-      }
-      out.push_back({label, it->second, image_format_of(path) == ImageFormat::png});
+    const std::vector<GoldenCandidate> candidates = golden_candidates(spec, gl_->describe());
+    m = match_goldens(spec, candidates, theirs, goldens_);
+    r.phases.golden = m.golden_ms;
+    if (m.has_problem) {
+      r.verdict = Verdict::error;
+      r.message = "the expected image cannot be read (" + m.message + "): tell your instructor";
+      return false;
     }
+    label = m.chosen >= 0 ? candidates[m.chosen].label : "";
+    is8 = m.chosen >= 0 ? candidates[m.chosen].is8 : true;
   }
-  r.phases.golden = ms_since(t0);
+  r.phases.compare = m.compare_ms;
   return true;
 }
 
@@ -259,69 +234,40 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
   // A fresh renderer between two students' exercises after kRecycleAfter jobs
   // bounds it, for one context creation (~4 ms).
   constexpr int kRecycleAfter = 48;
-  if (renderer_ && served_ >= kRecycleAfter && job.files != last_files_) {
+  if (gl_ && served_ >= kRecycleAfter && job.files != last_files_) {
     renderer_.reset();
+    gl_ = nullptr;
     references_.clear();
-    tried_ = false;
   }
-  if (!tried_) {
-    tried_ = true;
+  if (!gl_) {
     served_ = 0;
-    // A submission that crashes the driver must not leave a core file of the
-    // worker's ~1 GB address space in the grader's folder.
-    rlimit no_core{0, 0};
-    ::setrlimit(RLIMIT_CORE, &no_core);
-    if (!std::getenv("LP_NUM_THREADS")) {
-      // The pool already runs one worker per core: llvmpipe's own rasteriser
-      // threads on top only contend for the same cores (and each costs stack and
-      // a malloc arena of address space). Same pixels whatever the count.
-      unsigned cores = std::thread::hardware_concurrency();
-      int threads = std::max(1, static_cast<int>(cores ? cores : 1) / std::max(1, jobs_));
-      ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-      ::mallopt(M_ARENA_MAX, 2);
+    std::string why;
+    gl_ = renderer_.get(why);
+    if (!gl_) {
+      r.verdict = Verdict::error;
+      r.message = "cannot render: " + why;
+      return r;
     }
-    renderer_ = make_renderer(RendererConfig{}, renderer_error_);
   }
   ++served_;
   last_files_ = job.files;
-  if (!renderer_) {
-    r.verdict = Verdict::error;
-    r.message = "cannot render: " + renderer_error_;
-    return r;
-  }
-  r.renderer = renderer_->describe();
-  std::vector<Expected> wants;
-  if (!expected(job, wants, r)) return r;
+  r.renderer = gl_->describe();
 
   Image theirs;
   if (!render_spec(spec, &job.files->vertex, &job.files->fragment, theirs, r)) return r;
-
-  // The first expected image that passes, else the closest (fewest failing pixels).
-  auto t1 = Clock::now();
-  size_t chosen = 0;
-  Comparison c;
-  for (size_t i = 0; i < wants.size(); ++i) {
-    Comparison ci = compare_images(theirs, wants[i].image, spec.tolerance, wants[i].is8);
-    bool better = i == 0 || ci.outcome == CompareOutcome::pass ||
-                  (ci.outcome == CompareOutcome::fail && c.outcome == CompareOutcome::fail &&
-                   ci.metrics.failing_pixels < c.metrics.failing_pixels);
-    if (better) {
-      c = std::move(ci);
-      chosen = i;
-    }
-    if (c.outcome == CompareOutcome::pass || c.outcome == CompareOutcome::nonfinite) break;
-  }
-  r.phases.compare = ms_since(t1);
-  const Image& want = wants[chosen].image;
-  const bool is8 = wants[chosen].is8;
-  r.metrics = metrics_of(c);
-  r.message = c.message;
-  switch (c.outcome) {
-    case CompareOutcome::pass: r.verdict = Verdict::pass; break;
-    case CompareOutcome::fail: r.verdict = Verdict::fail; break;
-    case CompareOutcome::nonfinite: r.verdict = Verdict::nonfinite; break;
-    case CompareOutcome::error: r.verdict = Verdict::error; break;
-  }
+  GoldenMatch m;
+  std::string label;
+  bool is8 = true;
+  if (!check(job, theirs, m, label, is8, r)) return r;
+  const Comparison& c = m.comparison;
+  // Identical by digest: the golden was not decoded, and holds exactly the render.
+  Image identical;
+  if (!m.golden) identical = is8 ? quantize_8bit(theirs) : theirs;
+  const Image& want = m.golden ? *m.golden : identical;
+  r.verdict = m.verdict;
+  r.message = m.message;
+  // A render identical by digest was never compared: its metrics are exact.
+  r.metrics = m.by_digest ? CaseMetrics{true, 0, -1, -1, -1, 0, 0, 0, 0, -1, 0} : metrics_of(c);
   // Only a failing image needs more work: a pass means the render is not blank
   // (compare_images fails a constant render) and its report shows the expected
   // image alone. Encoding PNGs was 40 % of a warm-cache job, so a passing case
@@ -341,7 +287,6 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
     // The expected image is the same for every student: written once, shared.
     if (!job.expected_dir.empty()) {
       fs::create_directories(job.expected_dir, ec);
-      const std::string label = wants[chosen].label;
       std::string path = (fs::path(job.expected_dir) / (job.image_base + (label.empty() ? "" : "." + label) + ".png")).string();
       write_once(path, want);
       r.written.push_back(path);
@@ -366,7 +311,6 @@ CaseResult GradeWorker::run_lint(const JobSpec& job) {
   CaseResult r;
   r.name = std::string(grade_rules::kLintPrefix) + job.exercise->name;
   r.verdict = Verdict::pass;
-#ifdef SC_GRADE_HAVE_LINT
   const StageFile& v = job.files->vertex;
   const StageFile& f = job.files->fragment;
   // #include would let a submission make the linter read (and quote) the
@@ -402,9 +346,6 @@ CaseResult GradeWorker::run_lint(const JobSpec& job) {
     r.diagnostics.push_back(std::move(d));
   }
   r.message = std::to_string(r.diagnostics.size()) + " lint finding" + (r.diagnostics.size() == 1 ? "" : "s");
-#else
-  r.message = "lint is not available in this build";
-#endif
   return r;
 }
 

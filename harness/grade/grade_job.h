@@ -19,7 +19,9 @@
 #include "grade/assignment.h"
 #include "grade/submission.h"
 #include "render/renderer.h"
-#include "report/case_result.h"
+#include "run/case_result.h"
+#include "run/golden_match.h"
+#include "run/worker_setup.h"
 
 namespace sc::grade {
 
@@ -46,8 +48,7 @@ struct JobSpec {
 
 class GradeWorker {
  public:
-  // `jobs`: how many workers share the machine (sizes llvmpipe's thread count).
-  explicit GradeWorker(int jobs = 1);
+  explicit GradeWorker(RendererConfig renderer = {});
   ~GradeWorker();
   CaseResult run(const JobSpec& job);
 
@@ -56,27 +57,20 @@ class GradeWorker {
   CaseResult run_lint(const JobSpec& job);
   bool render_spec(const CaseSpec& spec, const StageFile* vertex, const StageFile* fragment, Image& out,
                    CaseResult& r);
-  struct Expected {
-    std::string label;  // "" for the main golden or the reference, else "alt1", "alt2", ...
-    Image image;
-    bool is8 = false;
-  };
-  // The reference render, or every golden that applies on this renderer (most
-  // specific first, as `run` tries them).
-  bool expected(const JobSpec& job, std::vector<Expected>& out, CaseResult& r);
+  // Checks the student's render against the reference render, or the goldens
+  // that apply on this renderer (golden_candidates, as `run` does). `label` is
+  // the chosen one's ("" for the main golden or the reference).
+  bool check(const JobSpec& job, const Image& theirs, GoldenMatch& match, std::string& label, bool& is8,
+             CaseResult& r);
 
-  std::unique_ptr<Renderer> renderer_;
-  std::string renderer_error_;
-  bool tried_ = false;
-  int jobs_ = 1;
+  WorkerRenderer renderer_;
+  Renderer* gl_ = nullptr;                // renderer_'s, once made
   int served_ = 0;                        // jobs since the renderer was made
   const ExerciseFiles* last_files_ = nullptr;
-  std::map<std::string, Image> goldens_, references_;  // per worker lifetime
+  GoldenStore goldens_;                   // per worker lifetime
+  std::map<std::string, Image> references_;
   struct LintState;
   std::unique_ptr<LintState> lint_;
 };
-
-// True when this build can lint (the lint layer was present at configure time).
-bool lint_available();
 
 }  // namespace sc::grade

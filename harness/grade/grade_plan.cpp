@@ -140,7 +140,7 @@ GradeBook collect(const Assignment& a, const std::vector<Submission>& subs, cons
         }
         if (book.renderer.empty()) book.renderer = co.result.renderer;
         co.score = score_case(gc, co.result, timeout);
-        std::string base = safe_id(gc.spec.name);
+        std::string base = safe_file_stem(gc.spec.name);
         for (const std::string& w : co.result.written) {
           if (w.size() > 10 && w.compare(w.size() - 10, 10, ".yours.png") == 0) co.yours_image = "images/" + base + ".yours.png";
           if (w.size() > 9 && w.compare(w.size() - 9, 9, ".diff.png") == 0) co.diff_image = "images/" + base + ".diff.png";

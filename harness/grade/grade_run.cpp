@@ -14,7 +14,9 @@
 #include "grade/journal.h"
 #include "grade/progress.h"
 #include "grade/submission.h"
+#include "run/interrupt.h"
 #include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace fs = std::filesystem;
 
@@ -98,7 +100,7 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     return to_int(ExitStatus::usage);
   }
 
-  const bool lint = opt.lint && lint_available();
+  const bool lint = opt.lint;
   std::vector<Job> jobs = plan_jobs(a, subs, reference, lint, opt.jobs);
 
   const std::string journal_path = (outp / "journal.jsonl").string();
@@ -122,7 +124,7 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     sp.reference = reference;
     if (j.graded >= 0) {
       sp.graded = &sp.exercise->cases[static_cast<size_t>(j.graded)];
-      sp.image_base = safe_id(sp.graded->spec.name);
+      sp.image_base = safe_file_stem(sp.graded->spec.name);
       if (sp.graded->visibility != Visibility::hidden) {
         sp.image_dir = (outp / "students" / subs[j.student].id / "images").string();
         sp.expected_dir = (outp / "expected").string();
@@ -136,12 +138,21 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   PoolOptions pool;
   pool.jobs = opt.jobs;
   pool.timeout_s = timeout;
-  pool.memory_limit_mb = memory;
+  WorkerSetup setup;
+  setup.renderer = opt.renderer;
+  setup.memory_limit_mb = memory;
+  if (setup.renderer.threads < 0) {
+    long largest = 0;
+    for (const Exercise& e : a.exercises)
+      for (const GradedCase& c : e.cases) largest = std::max(largest, static_cast<long>(c.spec.width) * c.spec.height);
+    setup.renderer.threads = llvmpipe_threads(opt.jobs, largest);
+  }
+  pool.worker_setup = worker_setup_hook(setup);
   // Each worker makes its renderer on its first job, after the fork (GL drivers
   // start threads, and threads do not survive fork).
   auto worker = std::make_shared<std::unique_ptr<GradeWorker>>();
   JobFn job_fn = [&, worker](size_t k) -> CaseResult {
-    if (!*worker) *worker = std::make_unique<GradeWorker>(opt.jobs);
+    if (!*worker) *worker = std::make_unique<GradeWorker>(setup.renderer);
     return (*worker)->run(specs[k]);
   };
   SkeletonFn skeleton = [&](size_t k) {
@@ -152,8 +163,12 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     return r;
   };
   bool journal_failed = false;
-  run_pool(todo.size(), pool, job_fn, skeleton, [&](size_t k, CaseResult&& r) {
+  // Interrupted: what finished is in the journal and in the outputs below; the
+  // rest is graded by the next run (the journal resumes it).
+  InterruptScope interrupts;
+  PoolRun ran = run_pool(todo.size(), pool, job_fn, skeleton, [&](size_t k, CaseResult&& r) {
     const Job& j = jobs[todo[k]];
+    if (r.verdict == Verdict::interrupted) return;
     std::string jerr;
     if (!journal.append(j.key, j.hash, r, jerr) && !journal_failed) {
       err << format(make_error(journal_path, 0, 0, "grade-io", "cannot append to the journal: " + jerr)) << "\n";
@@ -204,7 +219,11 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
       << book.students.size() << " student report" << (book.students.size() == 1 ? "" : "s") << " in "
       << (outp / "students").string() << "\n";
   if (opt.gradescope) out << "wrote " << opt.gradescope_results << "\n";
-  if (!lint && opt.lint) out << "note: lint findings are not included (this build has no lint layer)\n";
+  if (ran.interrupted) {
+    err << "shadercheck grade: interrupted by " << signal_name(ran.signal)
+        << ": the outputs hold the jobs that finished; run the same command again to grade the rest\n";
+    return to_int(ExitStatus::interrupted);
+  }
   return to_int(write_failed || journal_failed ? ExitStatus::usage : ExitStatus::ok);
 }
 

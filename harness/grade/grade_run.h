@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string>
 
+#include "render/renderer.h"
+
 namespace sc::grade {
 
 struct GradeOptions {
@@ -22,6 +24,7 @@ struct GradeOptions {
   bool fresh = false;          // ignore (and replace) an existing journal
   bool quiet = false;
   int progress = -1;           // -1 auto (a terminal), 0 plain lines, 1 bar
+  RendererConfig renderer;
 };
 
 // RLIMIT_AS per worker. It counts virtual memory: a forked worker inherits the

@@ -9,7 +9,7 @@
 #include "grade/assignment.h"
 #include "grade/scoring.h"
 #include "grade/submission.h"
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc::grade {
 

@@ -11,7 +11,7 @@
 #include <map>
 #include <string>
 
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc::grade {
 

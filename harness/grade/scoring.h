@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "grade/assignment.h"
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc::grade {
 

@@ -59,7 +59,7 @@ void add_zip(const std::string& zip_path, const std::string& prefix, std::vector
   }
   for (const ZipEntry& e : zip->entries()) {
     if (e.is_dir) continue;
-    std::string name = clean_utf8(e.name);
+    std::string name = valid_utf8(e.name);
     std::string base = fs::path(name).filename().string();
     if (base.empty() || base[0] == '.' || name.rfind("__MACOSX/", 0) == 0) continue;
     if (files.size() >= kMaxFiles) break;
@@ -93,7 +93,7 @@ std::vector<RawFile> list_files(const std::string& root, bool is_zip, Diagnostic
                                       "more than " + std::to_string(kMaxFiles) + " files; the rest were not looked at"));
       break;
     }
-    std::string rel = clean_utf8(fs::path(de.path()).lexically_relative(root).generic_string());
+    std::string rel = valid_utf8(fs::path(de.path()).lexically_relative(root).generic_string());
     if (de.is_symlink(ec)) {
       // A link could point anywhere on the grader's machine: never follow it.
       RawFile f;
@@ -190,7 +190,7 @@ void pick_stage(const StageFiles& want, const char* stage, const std::vector<Raw
     return;
   }
   size_t bad = std::string::npos;
-  out.text = clean_utf8(raw, &bad);
+  out.text = valid_utf8(raw, &bad);
   if (bad != std::string::npos) {
     int line = 1 + static_cast<int>(std::count(raw.begin(), raw.begin() + static_cast<long>(bad), '\n'));
     ex.problems.push_back(make_warning(chosen->display, line, 0, "grade-not-utf8",
@@ -224,48 +224,6 @@ bool matches_pattern(const std::string& pattern, const std::string& file_name) {
     if (bar == std::string::npos) return false;
     start = bar + 1;
   }
-}
-
-std::string clean_utf8(const std::string& s, size_t* first_bad) {
-  std::string out;
-  out.reserve(s.size());
-  if (first_bad) *first_bad = std::string::npos;
-  size_t i = 0;
-  while (i < s.size()) {
-    auto c = static_cast<unsigned char>(s[i]);
-    size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-    bool ok = n > 0 && i + n <= s.size();
-    for (size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 2;
-    if (ok && n == 2) ok = c >= 0xc2;                                          // overlong
-    if (ok && n == 3) {
-      auto c1 = static_cast<unsigned char>(s[i + 1]);
-      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);           // overlong, surrogates
-    }
-    if (ok && n == 4) {
-      auto c1 = static_cast<unsigned char>(s[i + 1]);
-      ok = c <= 0xf4 && !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
-    }
-    if (ok) {
-      out.append(s, i, n);
-      i += n;
-    } else {
-      if (first_bad && *first_bad == std::string::npos) *first_bad = i;
-      out += "\xEF\xBF\xBD";
-      ++i;
-    }
-  }
-  return out;
-}
-
-std::string safe_id(const std::string& name) {
-  std::string s;
-  for (char ch : name) {
-    auto c = static_cast<unsigned char>(ch);
-    s += (std::isalnum(c) || ch == '-' || ch == '_' || ch == '.') ? ch : '_';
-  }
-  while (!s.empty() && s[0] == '.') s.erase(0, 1);
-  if (s.size() > 80) s.resize(80);
-  return s.empty() ? "student" : s;
 }
 
 uint64_t fnv1a(const std::string& s, uint64_t h) {
@@ -333,10 +291,10 @@ std::vector<Submission> load_submissions(const std::string& dir, const Assignmen
   std::vector<Submission> subs;
   std::set<std::string> ids;
   for (const fs::path& p : entries) {
-    std::string name = clean_utf8(p.extension() == ".zip" ? p.stem().string() : p.filename().string());
-    std::string id = safe_id(name);
+    std::string name = valid_utf8(p.extension() == ".zip" ? p.stem().string() : p.filename().string());
+    std::string id = safe_file_stem(name, "student");
     // alice/ and alice.zip, or two names that clean to the same id, stay apart.
-    for (int k = 2; ids.count(id); ++k) id = safe_id(name) + "-" + std::to_string(k);
+    for (int k = 2; ids.count(id); ++k) id = safe_file_stem(name, "student") + "-" + std::to_string(k);
     ids.insert(id);
     subs.push_back(load_submission(p.string(), name, id, a, work_dir));
   }

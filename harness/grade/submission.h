@@ -51,8 +51,6 @@ std::vector<Submission> load_submissions(const std::string& dir, const Assignmen
 
 // Helpers, exposed for tests.
 bool matches_pattern(const std::string& pattern, const std::string& file_name);  // "a|b", case-insensitive
-std::string clean_utf8(const std::string& s, size_t* first_bad = nullptr);       // invalid bytes -> U+FFFD
-std::string safe_id(const std::string& name);
 uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull);
 
 }  // namespace sc::grade

@@ -110,6 +110,14 @@ class OsmesaRenderer final : public Renderer {
     glClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
     description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + "; " +
                    reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    facts_.backend = "osmesa";
+    facts_.fingerprint = description_;
+    glGetIntegerv(GL_MAJOR_VERSION, &facts_.gl_major);
+    glGetIntegerv(GL_MINOR_VERSION, &facts_.gl_minor);
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i)
+      facts_.extensions.emplace_back(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i)));
     return glGetError() == GL_NO_ERROR || (error = "GL error during set-up", false);
   }
 
@@ -174,6 +182,7 @@ class OsmesaRenderer final : public Renderer {
   }
 
   std::string describe() const override { return description_; }
+  RendererFacts facts() const override { return facts_; }
 
  private:
   static std::string hex(unsigned v) {
@@ -339,6 +348,7 @@ class OsmesaRenderer final : public Renderer {
   std::map<std::string, ProgramBuild> builds_;
   std::vector<Program> programs_;
   std::string description_;
+  RendererFacts facts_;
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The renderer interface: everything the runner needs from a GL implementation.
-// OSMesa implements it today (osmesa_renderer.h); an EGL one can be added without
-// touching the runner, and tests use a fake.
+// Backends: OSMesa (render/osmesa_renderer.h); tests use a fake. Callers build one
+// through make_renderer(RendererConfig) below, never a backend directly.
 //
 // Lifecycle: construct in the process that will draw (a forked worker, never the
 // parent, because GL drivers start threads that do not survive fork), then call
@@ -13,6 +13,7 @@
 
 #include "core/diagnostic.h"
 #include "core/image.h"
+#include "core/requirement.h"
 #include "render/glsl_type.h"
 
 namespace sc {
@@ -71,6 +72,8 @@ class Renderer {
   virtual RenderOutput render(const FrameSpec& frame) = 0;
   // GL_RENDERER and GL_VERSION: the fingerprint of what drew the image.
   virtual std::string describe() const = 0;
+  // Backend, GL version and extensions, for a case's `requires:`.
+  virtual RendererFacts facts() const = 0;
 };
 
 // Which GL implementation draws, and how. Plain data: the CLI parses it

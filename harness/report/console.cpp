@@ -6,20 +6,11 @@
 #include <string>
 
 namespace sc {
-namespace {
-
-std::string upper(const char* s) {
-  std::string u(s);
-  std::transform(u.begin(), u.end(), u.begin(), [](unsigned char c) { return std::toupper(c); });
-  return u;
-}
-
-}  // namespace
 
 void print_case_line(std::ostream& os, const CaseResult& r, int index, int total, std::set<std::string>* seen) {
   char t[32];
   std::snprintf(t, sizeof(t), "%.1f ms", r.time_ms);
-  os << upper(verdict_name(r.verdict)) << ": " << r.name << " (" << index << " of " << total << ") [" << t << "]";
+  os << verdict_info(r.verdict).label << ": " << r.name << " (" << index << " of " << total << ") [" << t << "]";
   if (r.verdict != Verdict::pass && !r.message.empty()) os << "\n    " << r.message;
   os << "\n";
   for (const auto& d : r.diagnostics) {
@@ -32,25 +23,24 @@ void print_case_line(std::ostream& os, const CaseResult& r, int index, int total
 void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s) {
   bool header = false;
   for (const auto& r : results) {
-    if (r.verdict == Verdict::pass) continue;
+    if (!is_failure(r.verdict)) continue;
     if (!header) {
       os << "\nCases that did not pass:\n";
       header = true;
     }
-    os << "  " << upper(verdict_name(r.verdict)) << ": " << r.name << " (" << r.file << ")\n";
+    os << "  " << verdict_info(r.verdict).label << ": " << r.name << " (" << r.file << ")\n";
   }
   os << "\n";
-  for (int i = 0; i < 8; ++i) {
-    if (s.counts[i] == 0) continue;
-    std::string label = verdict_name(static_cast<Verdict>(i));
+  for (const VerdictInfo& info : kVerdicts) {
+    int n = s.counts[static_cast<size_t>(info.verdict)];
+    if (n == 0) continue;
     char line[96];
-    std::snprintf(line, sizeof(line), "  %-14s: %d\n", label.c_str(), s.counts[i]);
+    std::snprintf(line, sizeof(line), "  %-14s: %d\n", info.name, n);
     os << line;
   }
-  int passed = s.counts[static_cast<int>(Verdict::pass)];
-  char line[128];
-  std::snprintf(line, sizeof(line), "%d passed, %d failed (%d cases in %.2f s)\n", passed, s.total - passed,
-                s.total, s.time_ms / 1000.0);
+  char line[160];
+  std::snprintf(line, sizeof(line), "%d passed, %d failed (%d cases in %.2f s)%s\n", s.total - s.failures,
+                s.failures, s.total, s.time_ms / 1000.0, s.interrupted ? ", interrupted" : "");
   os << line;
 }
 

@@ -1,15 +1,20 @@
 #include "report/junit.h"
 
+#include <unistd.h>
+
+#include <climits>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <sstream>
 
 #include "core/text_util.h"
 
+namespace fs = std::filesystem;
+
 namespace sc {
 
 namespace {
-
-bool is_failure(Verdict v) { return v == Verdict::fail || v == Verdict::nonfinite; }
 
 std::string seconds(double ms) {
   char buf[32];
@@ -17,34 +22,95 @@ std::string seconds(double ms) {
   return buf;
 }
 
+std::string now_iso8601() {
+  std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%S", &tm);
+  return buf;
+}
+
+std::string this_host() {
+  char buf[HOST_NAME_MAX + 1] = {};
+  if (::gethostname(buf, sizeof(buf) - 1) != 0) return "localhost";
+  return buf;
+}
+
 }  // namespace
 
-std::string run_report_junit(const std::vector<CaseResult>& results, const Summary& summary,
-                             const std::string& suite_name) {
-  int failures = 0, errors = 0;
-  for (const auto& r : results) {
-    if (is_failure(r.verdict)) ++failures;
-    else if (r.verdict != Verdict::pass) ++errors;
+std::string junit_classname(const std::string& case_file) {
+  std::string folder = fs::path(case_file).lexically_normal().parent_path().string();
+  std::string out = "shadercheck";
+  std::string part;
+  auto flush = [&] {
+    if (!part.empty() && part != "." && part != "..") out += "." + part;
+    part.clear();
+  };
+  for (char c : folder) {
+    if (c == '/') flush();
+    else part += (c == '.' ? '_' : c);  // a dot inside a folder name would split the group
   }
-  std::ostringstream os;
-  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  os << "<testsuites name=\"" << xml_escape(suite_name) << "\" tests=\"" << results.size() << "\" failures=\""
-     << failures << "\" errors=\"" << errors << "\" time=\"" << seconds(summary.time_ms) << "\">\n";
-  os << "  <testsuite name=\"" << xml_escape(suite_name) << "\" tests=\"" << results.size() << "\" failures=\""
-     << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << seconds(summary.time_ms) << "\">\n";
+  flush();
+  return out;
+}
+
+std::string run_report_junit(const std::vector<CaseResult>& results, const Summary& summary,
+                             const JunitContext& context) {
+  int failures = 0, errors = 0, skipped = 0;
   for (const auto& r : results) {
-    os << "    <testcase name=\"" << xml_escape(r.name) << "\" classname=\"" << xml_escape(r.file) << "\" time=\""
-       << seconds(r.time_ms) << "\"";
-    if (r.verdict == Verdict::pass) {
+    switch (verdict_info(r.verdict).junit) {
+      case JunitKind::failure: ++failures; break;
+      case JunitKind::error: ++errors; break;
+      case JunitKind::skipped: ++skipped; break;
+      case JunitKind::pass: break;
+    }
+  }
+  const std::string timestamp = context.timestamp.empty() ? now_iso8601() : context.timestamp;
+  const std::string host = context.hostname.empty() ? this_host() : context.hostname;
+  std::ostringstream os;
+  const std::string counts = " tests=\"" + std::to_string(results.size()) + "\" failures=\"" +
+                             std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" skipped=\"" +
+                             std::to_string(skipped) + "\" time=\"" + seconds(summary.time_ms) + "\"";
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  os << "<testsuites name=\"" << xml_escape(context.suite_name) << "\"" << counts << ">\n";
+  os << "  <testsuite name=\"" << xml_escape(context.suite_name) << "\"" << counts << " timestamp=\""
+     << xml_escape(timestamp) << "\" hostname=\"" << xml_escape(host) << "\">\n";
+  for (const auto& r : results) {
+    const VerdictInfo& info = verdict_info(r.verdict);
+    os << "    <testcase name=\"" << xml_escape(r.name) << "\" classname=\"" << xml_escape(junit_classname(r.file))
+       << "\" file=\"" << xml_escape(r.file) << "\" time=\"" << seconds(r.time_ms) << "\"";
+    std::string detail;
+    for (const auto& d : r.diagnostics) detail += format(d) + "\n";
+    std::string attachments;
+    for (const auto& f : r.written) {
+      std::error_code ec;
+      fs::path abs = fs::absolute(f, ec);
+      attachments += "[[ATTACHMENT|" + (ec ? f : abs.lexically_normal().string()) + "]]\n";
+    }
+    if (info.junit == JunitKind::pass && attachments.empty() && r.verdict == Verdict::pass) {
       os << "/>\n";
       continue;
     }
     os << ">\n";
-    std::string tag = is_failure(r.verdict) ? "failure" : "error";
-    std::string detail;
-    for (const auto& d : r.diagnostics) detail += format(d) + "\n";
-    os << "      <" << tag << " type=\"" << verdict_name(r.verdict) << "\" message=\"" << xml_escape(r.message)
-       << "\">" << xml_escape(detail) << "</" << tag << ">\n";
+    switch (info.junit) {
+      case JunitKind::failure:
+      case JunitKind::error: {
+        const char* tag = info.junit == JunitKind::failure ? "failure" : "error";
+        os << "      <" << tag << " type=\"" << info.name << "\" message=\"" << xml_escape(r.message) << "\">"
+           << xml_escape(detail) << "</" << tag << ">\n";
+        break;
+      }
+      case JunitKind::skipped:
+        os << "      <skipped message=\"" << xml_escape(std::string(info.name) + ": " + r.message) << "\"/>\n";
+        break;
+      case JunitKind::pass:
+        break;
+    }
+    std::string out;
+    if (r.verdict == Verdict::xfail) out += "expected failure: " + r.message + "\n";
+    out += attachments;
+    if (!out.empty()) os << "      <system-out>" << xml_escape(out) << "</system-out>\n";
     os << "    </testcase>\n";
   }
   os << "  </testsuite>\n</testsuites>\n";

@@ -110,11 +110,12 @@ std::string run_report_json(const std::vector<CaseResult>& results, const Summar
   j["cases"] = json::array();
   for (const auto& r : results) j["cases"].push_back(to_json(r));
   json counts;
-  for (int i = 0; i < 8; ++i) counts[verdict_name(static_cast<Verdict>(i))] = s.counts[i];
+  for (const VerdictInfo& info : kVerdicts) counts[info.name] = s.counts[static_cast<size_t>(info.verdict)];
   j["summary"] = {{"total", s.total},
-                  {"passed", s.counts[static_cast<int>(Verdict::pass)]},
-                  {"failed", s.total - s.counts[static_cast<int>(Verdict::pass)]},
+                  {"passed", s.total - s.failures},
+                  {"failed", s.failures},
                   {"verdicts", counts},
+                  {"interrupted", s.interrupted},
                   {"time_ms", s.time_ms}};
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

@@ -1,15 +1,14 @@
 #include "run/batch.h"
 
 #include <algorithm>
-#include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
 
 #include "cases/case_loader.h"
+#include "core/text_util.h"
 #include "lint/lint.h"
 
 namespace fs = std::filesystem;
@@ -38,19 +37,6 @@ std::vector<Diagnostics> lint_specs(const std::vector<CaseSpec>& specs) {
     }
   }
   return out;
-}
-
-// llvmpipe's rasteriser threads per worker, unless the user set LP_NUM_THREADS.
-// Handing a 256x256 frame to threads costs more than drawing it inline (0.46 vs
-// 0.6-1.0 ms, docs/BENCHMARKS.md); at 1024x1024 a worker with cores to spare
-// draws in 5.5 instead of 9.1 ms. Several workers on few cores: inline, so
-// workers do not fight over cores.
-std::string llvmpipe_threads(const std::vector<CaseSpec>& specs, int jobs) {
-  long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
-  long share = cores > 0 ? cores / std::max(1, jobs) : 1;
-  long largest = 0;
-  for (const CaseSpec& s : specs) largest = std::max(largest, static_cast<long>(s.width) * s.height);
-  return share >= 2 && largest > 512L * 512L ? std::to_string(share) : "0";
 }
 
 }  // namespace
@@ -110,30 +96,38 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   int finished = 0;
   for (const CaseResult& r : failed) on_done(r, ++finished, total);
 
+  WorkerSetup setup = options.setup;
+  if (setup.renderer.threads < 0) {
+    long largest = 0;
+    for (const CaseSpec& s : specs) largest = std::max(largest, static_cast<long>(s.width) * s.height);
+    setup.renderer.threads = llvmpipe_threads(options.pool.jobs, largest);
+  }
+  PoolOptions pool = options.pool;
+  pool.worker_setup = worker_setup_hook(setup);
+  const std::vector<std::string> stems = output_stems(specs);
   // Each worker builds its renderer on its first job, after the fork: GL drivers
   // start threads, and threads do not survive fork.
   struct WorkerState {
-    std::unique_ptr<Renderer> renderer;
+    explicit WorkerState(const RendererConfig& c) : renderer(c) {}
+    WorkerRenderer renderer;
     std::unique_ptr<CaseRunner> runner;
-    std::string error;
   };
-  auto state = std::make_shared<WorkerState>();
-  const std::string lp_threads = llvmpipe_threads(specs, options.pool.jobs);
+  auto state = std::make_shared<WorkerState>(setup.renderer);
   JobFn job = [&, state](size_t i) -> CaseResult {
-    if (!state->runner && state->error.empty()) {
-      if (!std::getenv("LP_NUM_THREADS")) ::setenv("LP_NUM_THREADS", lp_threads.c_str(), 1);
-      state->renderer = make_renderer(RendererConfig{}, state->error);
-      if (state->renderer) state->runner = std::make_unique<CaseRunner>(*state->renderer, options.run);
-    }
     if (!state->runner) {
-      CaseResult r;
-      r.name = specs[i].name;
-      r.file = specs[i].file;
-      r.verdict = Verdict::error;
-      r.message = "cannot render: " + state->error;
-      return r;
+      std::string why;
+      Renderer* gl = state->renderer.get(why);
+      if (!gl) {
+        CaseResult r;
+        r.name = specs[i].name;
+        r.file = specs[i].file;
+        r.verdict = Verdict::error;
+        r.message = "cannot render: " + why;
+        return r;
+      }
+      state->runner = std::make_unique<CaseRunner>(*gl, options.run);
     }
-    return state->runner->run(specs[i]);
+    return state->runner->run(specs[i], stems[i]);
   };
   SkeletonFn skeleton = [&](size_t i) {
     CaseResult r;
@@ -144,17 +138,37 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   std::vector<Diagnostics> lint_findings =
       options.lint ? lint_specs(specs) : std::vector<Diagnostics>(specs.size());
   std::vector<CaseResult> results(specs.size());
-  run_pool(specs.size(), options.pool, job, skeleton, [&](size_t i, CaseResult&& r) {
+  PoolRun ran = run_pool(specs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     results[i] = std::move(r);
     results[i].diagnostics.insert(results[i].diagnostics.end(), lint_findings[i].begin(), lint_findings[i].end());
     on_done(results[i], ++finished, total);
   });
 
+  out.interrupted = ran.interrupted;
   // Back to input order, load failures where their files were found.
   results.insert(results.end(), failed.begin(), failed.end());
   out.results.resize(results.size());
   for (size_t k = 0; k < results.size(); ++k) out.results[order[k]] = std::move(results[k]);
   out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::vector<std::string> output_stems(const std::vector<CaseSpec>& specs) {
+  auto safe = [](const std::string& text) { return safe_file_stem(text, "case", 160); };
+  std::map<std::string, int> uses;
+  for (const CaseSpec& s : specs) ++uses[safe(s.name)];
+  std::vector<std::string> out;
+  std::map<std::string, int> taken;
+  for (const CaseSpec& s : specs) {
+    std::string stem = safe(s.name);
+    if (uses[stem] > 1) {
+      // Alike names: the case file's folder tells them apart.
+      std::string folder = fs::path(s.file).lexically_normal().parent_path().string();
+      stem = safe(folder + "__" + s.name);
+    }
+    if (int n = taken[stem]++) stem += "-" + std::to_string(n + 1);  // same folder and name: number them
+    out.push_back(stem);
+  }
   return out;
 }
 

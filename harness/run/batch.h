@@ -9,6 +9,7 @@
 #include "cases/case_spec.h"
 #include "run/case_runner.h"
 #include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace sc {
 
@@ -17,6 +18,7 @@ struct BatchOptions {
   std::string vertex_override, fragment_override;
   RunOptions run;
   PoolOptions pool;
+  WorkerSetup setup;  // renderer and limits of the workers
   // Lint each distinct shader pair once (in the parent, before the workers start)
   // and add its rule findings to every case that draws it.
   bool lint = false;
@@ -27,6 +29,7 @@ struct BatchResult {
   Diagnostics problems;             // usage-level problems (missing paths, override files)
   std::vector<std::string> goldens; // every golden the loaded cases name (main and alternates)
   double wall_ms = 0;
+  bool interrupted = false;         // SIGINT/SIGTERM: unfinished cases are `interrupted`
 };
 
 // `on_done(result, finished_count, total)` is called in the parent as each case
@@ -34,6 +37,11 @@ struct BatchResult {
 using ProgressFn = std::function<void(const CaseResult&, int, int)>;
 
 BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done);
+
+// The file name stem of each case's --out images: its name, made safe for a file
+// name, and unique in the batch (two cases named alike in different folders get
+// their folder path in the stem instead of overwriting each other's images).
+std::vector<std::string> output_stems(const std::vector<CaseSpec>& specs);
 
 // Loads cases without running them. A file that fails to load becomes an
 // `error` result in `failed`. `order` gets, per loaded spec and then per failed

@@ -1,13 +1,10 @@
 #include "run/worker_pool.h"
 
-#include <poll.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -15,14 +12,102 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <optional>
+#include <utility>
 #include <vector>
 
-#include "report/result_json.h"
+#include "run/interrupt.h"
+#include "run/result_codec.h"
 
 namespace sc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// A file descriptor with one owner: closed when the owner lets go.
+class Fd {
+ public:
+  Fd() = default;
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(Fd&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+  Fd& operator=(Fd&& o) noexcept {
+    if (this != &o) {
+      reset();
+      fd_ = std::exchange(o.fd_, -1);
+    }
+    return *this;
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() { reset(); }
+  int get() const { return fd_; }
+  void reset() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+// A child process with one owner: killed and reaped when the owner lets go, so an
+// exception (or an early return) cannot leave a worker behind.
+class Child {
+ public:
+  Child() = default;
+  explicit Child(pid_t pid) : pid_(pid) {}
+  Child(Child&& o) noexcept : pid_(std::exchange(o.pid_, -1)) {}
+  Child& operator=(Child&& o) noexcept {
+    if (this != &o) {
+      kill_and_reap();
+      pid_ = std::exchange(o.pid_, -1);
+    }
+    return *this;
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() { kill_and_reap(); }
+
+  bool alive() const { return pid_ > 0; }
+
+  // SIGKILL cannot be caught: the wait that follows returns promptly.
+  int kill_and_reap() {
+    if (pid_ <= 0) return 0;
+    ::kill(pid_, SIGKILL);
+    return wait_blocking();
+  }
+
+  // For a child that is ending on its own (it closed its pipe): waits up to
+  // `grace_ms` for it, then kills it. Returns the wait status.
+  int reap(int grace_ms) {
+    if (pid_ <= 0) return 0;
+    auto t0 = Clock::now();
+    for (;;) {
+      int status = 0;
+      pid_t r = ::waitpid(pid_, &status, WNOHANG);
+      if (r == pid_ || (r < 0 && errno != EINTR)) {
+        pid_ = -1;
+        return status;
+      }
+      if (ms_between(t0, Clock::now()) >= grace_ms) return kill_and_reap();
+      ::usleep(1000);
+    }
+  }
+
+ private:
+  int wait_blocking() {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return status;
+  }
+  pid_t pid_ = -1;
+};
 
 bool write_all(int fd, const void* data, size_t n) {
   const char* p = static_cast<const char*>(data);
@@ -48,13 +133,12 @@ bool read_all(int fd, void* data, size_t n) {
   return true;
 }
 
-// The worker's loop: read a job index, run it, send the result as length-prefixed JSON.
+// The worker's loop: read a job index, run it, send the result length-prefixed.
 [[noreturn]] void worker_main(int in_fd, int out_fd, const JobFn& job) {
   for (;;) {
     uint64_t index = 0;
     if (!read_all(in_fd, &index, sizeof(index))) break;  // parent closed the pipe: done
-    CaseResult r = job(static_cast<size_t>(index));
-    std::string msg = case_result_to_json(r);
+    std::string msg = encode_result(job(static_cast<size_t>(index)));
     uint64_t len = msg.size();
     if (!write_all(out_fd, &len, sizeof(len)) || !write_all(out_fd, msg.data(), msg.size())) break;
   }
@@ -62,198 +146,302 @@ bool read_all(int fd, void* data, size_t n) {
   ::_exit(0);
 }
 
-struct Worker {
-  pid_t pid = -1;
-  int to_child = -1;    // job indices
-  int from_child = -1;  // results
-  bool busy = false;
-  size_t job = 0;
-  Clock::time_point started;
-};
-
-Worker spawn(const JobFn& job, const PoolOptions& opt, const std::vector<Worker>& others) {
-  int down[2], up[2];
-  Worker w;
-  if (::pipe2(down, O_CLOEXEC) != 0) return w;
-  if (::pipe2(up, O_CLOEXEC) != 0) {
-    ::close(down[0]);
-    ::close(down[1]);
-    return w;
-  }
-  std::fflush(nullptr);  // do not let the child flush the parent's buffered output twice
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    ::signal(SIGPIPE, SIG_DFL);
-    ::close(down[1]);
-    ::close(up[0]);
-    for (const Worker& o : others) {  // siblings' pipes: not ours to hold open
-      if (o.to_child >= 0) ::close(o.to_child);
-      if (o.from_child >= 0) ::close(o.from_child);
-    }
-    if (opt.memory_limit_mb > 0) {
-      rlimit lim{static_cast<rlim_t>(opt.memory_limit_mb) << 20, static_cast<rlim_t>(opt.memory_limit_mb) << 20};
-      ::setrlimit(RLIMIT_AS, &lim);
-    }
-    worker_main(down[0], up[1], job);
-  }
-  ::close(down[0]);
-  ::close(up[1]);
-  if (pid < 0) {
-    ::close(down[1]);
-    ::close(up[0]);
-    return w;
-  }
-  w.pid = pid;
-  w.to_child = down[1];
-  w.from_child = up[0];
-  return w;
-}
-
-void retire(Worker& w, bool kill_it) {
-  if (w.to_child >= 0) ::close(w.to_child);
-  if (w.from_child >= 0) ::close(w.from_child);
-  w.to_child = w.from_child = -1;
-  if (w.pid > 0) {
-    if (kill_it) ::kill(w.pid, SIGKILL);
-    int status = 0;
-    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
-  w.pid = -1;
-  w.busy = false;
-}
-
-// Reaps a worker that closed its pipe and says why it died.
-std::string death_reason(Worker& w) {
-  int status = 0;
-  pid_t pid = w.pid;
-  if (w.to_child >= 0) ::close(w.to_child);
-  if (w.from_child >= 0) ::close(w.from_child);
-  w.to_child = w.from_child = -1;
-  w.pid = -1;
-  w.busy = false;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+std::string describe_status(int status) {
   if (WIFSIGNALED(status)) {
     int sig = WTERMSIG(status);
-    const char* name = sigabbrev_np(sig);
-    return std::string("the worker was killed by signal ") + (name ? std::string("SIG") + name : std::to_string(sig)) +
-           " (" + strsignal(sig) + ")";
+    return std::string("the worker was killed by signal ") + signal_name(sig) + " (" + strsignal(sig) + ")";
   }
   if (WIFEXITED(status)) return "the worker exited with status " + std::to_string(WEXITSTATUS(status));
   return "the worker stopped unexpectedly";
 }
 
-double ms_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
+// Signals that end a process from outside (the OOM killer, an operator, a job
+// scheduler), as opposed to faults of the code it ran (SIGSEGV, SIGABRT, SIGFPE...).
+bool external_signal(int status) {
+  if (!WIFSIGNALED(status)) return false;
+  int sig = WTERMSIG(status);
+  return sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP || sig == SIGQUIT;
 }
+
+struct Worker {
+  Child child;
+  Fd to_child;     // job indices
+  Fd from_child;   // results (non-blocking)
+  bool busy = false;
+  size_t job = 0;
+  Clock::time_point started;
+  std::string inbox;  // bytes of the result being received
+};
+
+class Pool {
+ public:
+  Pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton, const DoneFn& done)
+      : count_(count), options_(options), job_(job), skeleton_(skeleton), done_(done), retried_(count, false) {
+    for (size_t i = 0; i < count; ++i) pending_.push_back(i);
+    const size_t n = std::max<size_t>(1, std::min<size_t>(count, std::max(1, options.jobs)));
+    workers_.resize(n);
+  }
+
+  PoolRun run() {
+    while (finished_ < count_) {
+      if (int sig = interrupt_signal()) {
+        result_.interrupted = true;
+        result_.signal = sig;
+        abandon(Verdict::interrupted, std::string("not finished: interrupted by ") + signal_name(sig));
+        break;
+      }
+      dispatch();
+      if (!wait_and_collect()) break;
+    }
+    shut_down();
+    return result_;
+  }
+
+ private:
+  // Hands pending jobs to idle workers, starting workers as needed.
+  void dispatch() {
+    for (Worker& w : workers_) {
+      if (pending_.empty()) return;
+      if (w.busy) continue;
+      size_t job = pending_.front();
+      // A worker that died while idle (killed from outside) is noticed here and
+      // replaced; the job is not charged for it. One retry, then give up.
+      bool sent = false;
+      for (int attempt = 0; attempt < 2 && !sent; ++attempt) {
+        if (!w.child.alive() && !spawn(w)) break;
+        uint64_t index = job;
+        sent = write_all(w.to_child.get(), &index, sizeof(index));
+        if (!sent) retire(w);
+      }
+      pending_.pop_front();
+      if (!sent) {
+        report(job, Verdict::error, std::string("cannot start a worker process: ") + std::strerror(errno), Clock::now());
+        continue;
+      }
+      w.job = job;
+      w.busy = true;
+      w.started = Clock::now();
+      w.inbox.clear();
+    }
+  }
+
+  // Waits for results, deaths, timeouts or a signal. False when the pool cannot go on.
+  bool wait_and_collect() {
+    std::vector<pollfd> fds;
+    std::vector<Worker*> owners;
+    const auto now = Clock::now();
+    const double limit_ms = options_.timeout_s * 1000.0;
+    int wait_ms = -1;
+    for (Worker& w : workers_) {
+      if (!w.busy) continue;
+      fds.push_back(pollfd{w.from_child.get(), POLLIN, 0});
+      owners.push_back(&w);
+      double left = limit_ms - ms_between(w.started, now);
+      int ms = left <= 0 ? 0 : static_cast<int>(std::min(left, 3.6e6)) + 1;
+      wait_ms = wait_ms < 0 ? ms : std::min(wait_ms, ms);
+    }
+    if (fds.empty()) return true;  // everything dispatched was answered in dispatch()
+    if (interrupt_fd() >= 0) fds.push_back(pollfd{interrupt_fd(), POLLIN, 0});
+    int rc = options_.poll_fn(fds.data(), fds.size(), wait_ms);
+    if (rc < 0) {
+      if (errno == EINTR) return true;
+      abandon(Verdict::error, std::string("not finished: the worker pool failed (poll: ") + std::strerror(errno) + ")");
+      return false;
+    }
+    const auto then = Clock::now();
+    for (size_t i = 0; i < owners.size(); ++i) {
+      Worker& w = *owners[i];
+      if (fds[i].revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL)) {
+        receive(w, then);
+      } else if (ms_between(w.started, then) >= limit_ms) {
+        char buf[96];
+        std::snprintf(buf, sizeof(buf), "the case did not finish within the %.1f s time limit (--timeout)",
+                      options_.timeout_s);
+        retire(w);
+        report(w.job, Verdict::timeout, buf, w.started);
+      }
+    }
+    return true;
+  }
+
+  // Reads what a worker sent; completes its job when the whole message is in.
+  void receive(Worker& w, Clock::time_point now) {
+    char buf[65536];
+    for (;;) {
+      ssize_t n = ::read(w.from_child.get(), buf, sizeof(buf));
+      if (n > 0) {
+        w.inbox.append(buf, static_cast<size_t>(n));
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+      // End of file: the worker is gone. A complete message first still counts.
+      if (!complete(w, now)) died(w);
+      return;
+    }
+    complete(w, now);
+  }
+
+  bool complete(Worker& w, Clock::time_point now) {
+    uint64_t len = 0;
+    if (w.inbox.size() < sizeof(len)) return false;
+    std::memcpy(&len, w.inbox.data(), sizeof(len));
+    if (len > (1ull << 30)) {
+      retire(w);
+      report(w.job, Verdict::crash, "the worker sent an unreadable result (length " + std::to_string(len) + ")",
+             w.started);
+      return true;
+    }
+    if (w.inbox.size() < sizeof(len) + len) return false;
+    CaseResult r;
+    std::string why;
+    bool ok = decode_result(w.inbox.substr(sizeof(len), len), r, why);
+    w.inbox.erase(0, sizeof(len) + len);
+    w.busy = false;
+    if (!ok) {
+      retire(w);
+      report(w.job, Verdict::crash, "the worker sent an unreadable result: " + why, w.started);
+      return true;
+    }
+    r.time_ms = ms_between(w.started, now);
+    ++finished_;
+    done_(w.job, std::move(r));
+    return true;
+  }
+
+  void died(Worker& w) {
+    w.to_child.reset();
+    w.from_child.reset();
+    int status = w.child.reap(200);
+    w.busy = false;
+    const size_t job = w.job;
+    if (options_.retry_external_kills && external_signal(status)) {
+      if (!retried_[job]) {
+        retried_[job] = true;
+        pending_.push_front(job);  // again, on a fresh worker
+        return;
+      }
+      report(job, Verdict::error,
+             "infrastructure: " + describe_status(status) +
+                 " twice, from outside shadercheck (the OOM killer or an operator?); not the case's fault",
+             w.started);
+      return;
+    }
+    report(job, Verdict::crash, describe_status(status), w.started);
+  }
+
+  bool spawn(Worker& w) {
+    int down[2], up[2];
+    if (::pipe2(down, O_CLOEXEC) != 0) return false;
+    if (::pipe2(up, O_CLOEXEC) != 0) {
+      ::close(down[0]);
+      ::close(down[1]);
+      return false;
+    }
+    std::fflush(nullptr);  // do not let the child flush the parent's buffered output twice
+    pid_t pid = ::fork();
+    if (pid == 0) child_main(down[0], down[1], up[0], up[1]);
+    ::close(down[0]);
+    ::close(up[1]);
+    if (pid < 0) {
+      ::close(down[1]);
+      ::close(up[0]);
+      return false;
+    }
+    w.child = Child(pid);
+    w.to_child = Fd(down[1]);
+    w.from_child = Fd(up[0]);
+    ::fcntl(up[0], F_SETFL, ::fcntl(up[0], F_GETFL) | O_NONBLOCK);
+    return true;
+  }
+
+  [[noreturn]] void child_main(int job_in, int job_out, int result_in, int result_out) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    // The parent decides what an interrupt means; a worker only dies when told.
+    ::signal(SIGINT, SIG_IGN);
+    ::signal(SIGTERM, SIG_IGN);
+    ::signal(SIGPIPE, SIG_DFL);
+    ::close(job_out);
+    ::close(result_in);
+    if (interrupt_fd() >= 0) ::close(interrupt_fd());
+    for (Worker& o : workers_) {  // siblings' pipes: not ours to hold open
+      if (o.to_child.get() >= 0) ::close(o.to_child.get());
+      if (o.from_child.get() >= 0) ::close(o.from_child.get());
+    }
+    if (options_.worker_setup) options_.worker_setup();
+    worker_main(job_in, result_out, job_);
+  }
+
+  // Ends a worker now (timeout, bad message): it is replaced on the next dispatch.
+  void retire(Worker& w) {
+    w.to_child.reset();
+    w.from_child.reset();
+    w.child.kill_and_reap();
+    w.busy = false;
+  }
+
+  void report(size_t job, Verdict v, const std::string& message, Clock::time_point started) {
+    CaseResult r = skeleton_(job);
+    r.verdict = v;
+    r.message = message;
+    r.time_ms = ms_between(started, Clock::now());
+    ++finished_;
+    done_(job, std::move(r));
+  }
+
+  // Gives every unfinished job the same answer: running ones first (their
+  // workers killed), then the pending ones.
+  void abandon(Verdict v, const std::string& message) {
+    const auto now = Clock::now();
+    for (Worker& w : workers_) {
+      if (!w.busy) continue;
+      retire(w);
+      report(w.job, v, message, w.started);
+    }
+    while (!pending_.empty()) {
+      size_t job = pending_.front();
+      pending_.pop_front();
+      report(job, v, message, now);
+    }
+  }
+
+  // Closing its job pipe ends a worker's loop; one that does not end soon is killed.
+  void shut_down() {
+    for (Worker& w : workers_) w.to_child.reset();
+    for (Worker& w : workers_) {
+      w.from_child.reset();
+      w.child.reap(2000);
+    }
+  }
+
+  const size_t count_;
+  const PoolOptions& options_;
+  const JobFn& job_;
+  const SkeletonFn& skeleton_;
+  const DoneFn& done_;
+  std::deque<size_t> pending_;
+  std::vector<bool> retried_;
+  std::vector<Worker> workers_;
+  size_t finished_ = 0;
+  PoolRun result_;
+};
 
 }  // namespace
 
-void run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
-              const DoneFn& done) {
-  if (count == 0) return;
+PoolRun run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
+                 const DoneFn& done) {
+  if (count == 0) return {};
   // A worker that dies must not take the parent with it through a write to its pipe.
   struct sigaction ignore {}, old {};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &old);
-
-  const int n_workers = static_cast<int>(std::max<size_t>(1, std::min<size_t>(count, std::max(1, options.jobs))));
-  std::deque<size_t> pending;
-  for (size_t i = 0; i < count; ++i) pending.push_back(i);
-  std::vector<Worker> workers(n_workers);
-  const auto limit = std::chrono::duration<double>(options.timeout_s);
-  size_t finished = 0;
-
-  auto fail_job = [&](Worker& w, Verdict v, const std::string& message) {
-    CaseResult r = skeleton(w.job);
-    r.verdict = v;
-    r.message = message;
-    r.time_ms = ms_between(w.started, Clock::now());
-    size_t idx = w.job;
-    ++finished;
-    done(idx, std::move(r));
-  };
-
-  while (finished < count) {
-    // Hand out work, starting workers as they are needed.
-    for (Worker& w : workers) {
-      if (pending.empty()) break;
-      if (w.busy) continue;
-      if (w.pid < 0) {
-        w = spawn(job, options, workers);
-        if (w.pid < 0) {
-          // Could not fork: report the job instead of spinning.
-          Worker ghost;
-          ghost.job = pending.front();
-          ghost.started = Clock::now();
-          pending.pop_front();
-          fail_job(ghost, Verdict::error, std::string("cannot start a worker process: ") + std::strerror(errno));
-          continue;
-        }
-      }
-      w.job = pending.front();
-      pending.pop_front();
-      uint64_t index = w.job;
-      w.started = Clock::now();
-      w.busy = true;
-      if (!write_all(w.to_child, &index, sizeof(index))) fail_job(w, Verdict::crash, death_reason(w));
-    }
-
-    std::vector<pollfd> fds;
-    std::vector<Worker*> owners;
-    auto now = Clock::now();
-    int wait_ms = -1;
-    for (Worker& w : workers) {
-      if (!w.busy) continue;
-      fds.push_back(pollfd{w.from_child, POLLIN, 0});
-      owners.push_back(&w);
-      double left = std::chrono::duration<double, std::milli>(limit).count() - ms_between(w.started, now);
-      int ms = left <= 0 ? 0 : static_cast<int>(left) + 1;
-      wait_ms = wait_ms < 0 ? ms : std::min(wait_ms, ms);
-    }
-    if (fds.empty()) continue;
-    int rc = ::poll(fds.data(), fds.size(), wait_ms);
-    if (rc < 0 && errno != EINTR) break;
-    now = Clock::now();
-    for (size_t i = 0; i < fds.size(); ++i) {
-      Worker& w = *owners[i];
-      if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) {
-        uint64_t len = 0;
-        std::string msg;
-        bool ok = read_all(w.from_child, &len, sizeof(len)) && len < (1u << 30);
-        if (ok) {
-          msg.resize(len);
-          ok = read_all(w.from_child, msg.data(), len);
-        }
-        CaseResult r;
-        std::string why;
-        if (ok && case_result_from_json(msg, r, why)) {
-          r.time_ms = ms_between(w.started, now);
-          w.busy = false;
-          size_t idx = w.job;
-          ++finished;
-          done(idx, std::move(r));
-        } else if (ok) {
-          fail_job(w, Verdict::crash, "the worker sent an unreadable result: " + why);
-          retire(w, true);
-        } else {
-          std::string reason = death_reason(w);
-          fail_job(w, Verdict::crash, reason);
-        }
-      } else if (ms_between(w.started, now) >= std::chrono::duration<double, std::milli>(limit).count()) {
-        retire(w, true);
-        char buf[96];
-        std::snprintf(buf, sizeof(buf), "the case did not finish within the %.1f s time limit (--timeout)",
-                      options.timeout_s);
-        fail_job(w, Verdict::timeout, buf);
-      }
-    }
-  }
-  for (Worker& w : workers)
-    if (w.pid > 0) retire(w, false);  // closing its pipe ends the worker's loop
-  ::sigaction(SIGPIPE, &old, nullptr);
+  struct RestoreSigpipe {
+    struct sigaction old;
+    ~RestoreSigpipe() { ::sigaction(SIGPIPE, &old, nullptr); }
+  } restore{old};
+  InterruptScope interrupts;  // shares the command's scope when it has one
+  Pool pool(count, options, job, skeleton, done);
+  return pool.run();
 }
 
 }  // namespace sc

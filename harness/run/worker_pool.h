@@ -4,34 +4,58 @@
 // decoded goldens) between them. The parent enforces a wall-clock limit per job:
 // a worker that overruns it is killed (timeout), one that dies is reported
 // (crash), and either way a fresh worker takes over the remaining jobs.
-// Workers die with the parent (PR_SET_PDEATHSIG), so none is ever left behind.
+//
+// Every job gets exactly one result, whatever happens: a worker that cannot be
+// started, a poll failure, SIGINT/SIGTERM (the remaining jobs become
+// `interrupted`). Workers are owned by the pool: killed and reaped when it
+// returns or unwinds, and they die with the parent (PR_SET_PDEATHSIG), so none
+// is ever left behind.
 //
 // The parent must not have created a GL context or any thread-pool work before
 // calling run_pool: only the memory image is inherited, not threads.
 #pragma once
+#include <poll.h>
+
 #include <cstddef>
 #include <functional>
 #include <string>
 
-#include "report/case_result.h"
+#include "run/case_result.h"
 
 namespace sc {
 
 struct PoolOptions {
   int jobs = 1;                 // worker processes
   double timeout_s = 10;        // per job, measured from dispatch
-  long memory_limit_mb = 0;     // RLIMIT_AS per worker; 0 = none
+  // Runs once in each worker right after the fork, before its first job: the
+  // one place for per-process set-up (limits, renderer configuration, sandbox;
+  // see run/worker_setup.h).
+  std::function<void()> worker_setup;
+  // A worker killed by a signal the pool did not send (the OOM killer, an
+  // operator's SIGKILL or SIGTERM) did not fail because of its job: the job is
+  // retried once on a fresh worker, and reported as an infrastructure `error`
+  // if that happens again.
+  bool retry_external_kills = true;
+  // Tests replace poll() to simulate its failure.
+  int (*poll_fn)(pollfd*, nfds_t, int) = ::poll;
+};
+
+struct PoolRun {
+  bool interrupted = false;  // SIGINT/SIGTERM arrived; unfinished jobs were reported as `interrupted`
+  int signal = 0;            // which one
 };
 
 // Runs in a worker. Must not throw; whatever it returns is sent to the parent.
 using JobFn = std::function<CaseResult(size_t index)>;
-// Runs in the parent: what to report for a job whose worker timed out or died
+// Runs in the parent: what to report for a job the pool must answer itself
 // (name and file filled in; the pool sets verdict, message and time).
 using SkeletonFn = std::function<CaseResult(size_t index)>;
-// Runs in the parent as each job finishes, in completion order.
+// Runs in the parent as each job finishes, in completion order. May throw: the
+// workers are still killed and reaped.
 using DoneFn = std::function<void(size_t index, CaseResult&& result)>;
 
-void run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
-              const DoneFn& done);
+// SIGINT and SIGTERM are caught while it runs (and restored after).
+PoolRun run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
+                 const DoneFn& done);
 
 }  // namespace sc

@@ -43,17 +43,17 @@ TEST(Patterns, AlternativesAndCase) {
 
 TEST(Text, CleanUtf8ReplacesBadBytesAndSaysWhere) {
   size_t bad = 0;
-  EXPECT_EQ(clean_utf8("ok \xc3\xa9", &bad), "ok \xc3\xa9");
+  EXPECT_EQ(valid_utf8("ok \xc3\xa9", &bad), "ok \xc3\xa9");
   EXPECT_EQ(bad, std::string::npos);
-  EXPECT_EQ(clean_utf8("a\xe9z", &bad), "a\xEF\xBF\xBDz");
+  EXPECT_EQ(valid_utf8("a\xe9z", &bad), "a\xEF\xBF\xBDz");
   EXPECT_EQ(bad, 1u);
-  EXPECT_EQ(clean_utf8("\xed\xa0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate is not UTF-8
+  EXPECT_EQ(valid_utf8("\xed\xa0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate is not UTF-8
 }
 
 TEST(Text, SafeIdKeepsFileNamesSafe) {
-  EXPECT_EQ(safe_id("../../etc"), "_.._etc");
-  EXPECT_EQ(safe_id("Zoë Smith"), "Zo___Smith");
-  EXPECT_EQ(safe_id(""), "student");
+  EXPECT_EQ(safe_file_stem("../../etc", "student"), "_.._etc");
+  EXPECT_EQ(safe_file_stem("Zoë Smith", "student"), "Zo___Smith");
+  EXPECT_EQ(safe_file_stem("", "student"), "student");
 }
 
 TEST(Scoring, PartialCurveIsLinearAndClamped) {

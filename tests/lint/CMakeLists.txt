@@ -24,10 +24,10 @@ set_tests_properties(lint_cli_reference_shaders_clean PROPERTIES SKIP_RETURN_COD
 
 # README's rules table is what `shadercheck lint --list-rules --format markdown` prints.
 add_test(NAME lint_cli_readme_rules_table
-         COMMAND sh ${SC_LINT_REPO}/scripts/gen_rules_table.sh --check $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/README.md)
+         COMMAND sh ${SC_LINT_REPO}/scripts/gen_doc_tables.sh --check $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/README.md)
 set_tests_properties(lint_cli_readme_rules_table PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME lint_cli_docs_rules_table
-         COMMAND sh ${SC_LINT_REPO}/scripts/gen_rules_table.sh --check $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/docs/LINT.md)
+         COMMAND sh ${SC_LINT_REPO}/scripts/gen_doc_tables.sh --check $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/docs/LINT.md)
 
 # The shipped cases bind every uniform their shaders use, with values that fit (--cases).
 add_test(NAME lint_cli_shipped_cases_bindings

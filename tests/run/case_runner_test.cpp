@@ -40,6 +40,15 @@ class FakeRenderer : public Renderer {
     return o;
   }
   std::string describe() const override { return "fake"; }
+  RendererFacts facts() const override {
+    RendererFacts f;
+    f.backend = "fake";
+    f.fingerprint = "fake";
+    f.gl_major = 3;
+    f.gl_minor = 3;
+    f.extensions = {"GL_ARB_fake"};
+    return f;
+  }
 };
 
 Image gradient(int w, int h, float k = 1.0f) {
@@ -200,6 +209,60 @@ TEST_F(CaseRunnerTest, OutDirGetsTheRenderAndADiffOnlyOnFailure) {
   CaseResult bad = check.run(spec);
   EXPECT_EQ(bad.verdict, Verdict::fail);
   EXPECT_TRUE(fs::exists(out / "c.diff.png"));
+}
+
+TEST_F(CaseRunnerTest, OutDirCopiesTheGoldenBesideAFailureUnderTheGivenStem) {
+  std::string why;
+  ASSERT_TRUE(write_image(spec.golden, gradient(16, 16, 0.4f), why));
+  fs::path out = dir / "out";
+  CaseRunner check(fake, {RunMode::check, out.string(), ""});
+  CaseResult bad = check.run(spec, "cases_a__c");
+  EXPECT_EQ(bad.verdict, Verdict::fail);
+  for (const char* f : {"cases_a__c.png", "cases_a__c.golden.png", "cases_a__c.diff.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(bad.written.size(), 3u);
+}
+
+TEST_F(CaseRunnerTest, ExpectFailTurnsAFailureIntoXfailAndAPassIntoXpass) {
+  std::string why;
+  ASSERT_TRUE(write_image(spec.golden, fake.image, why));
+  spec.expect.fail = true;
+  spec.expect.reason = "llvmpipe bug 1234";
+  spec.expect.pos = {4, 9};
+  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseResult passed = check.run(spec);
+  EXPECT_EQ(passed.verdict, Verdict::xpass);
+  ASSERT_FALSE(passed.diagnostics.empty());
+  EXPECT_EQ(passed.diagnostics.back().rule, "case-xpass");
+  EXPECT_EQ(passed.diagnostics.back().line, 4);
+  fake.image = gradient(16, 16, 0.4f);
+  CaseResult failed = check.run(spec);
+  EXPECT_EQ(failed.verdict, Verdict::xfail) << failed.message;
+  EXPECT_NE(failed.message.find("llvmpipe bug 1234"), std::string::npos) << failed.message;
+  EXPECT_FALSE(is_failure(failed.verdict));
+  // A mark limited to another renderer does not apply here.
+  spec.expect.on = "softpipe";
+  EXPECT_EQ(check.run(spec).verdict, Verdict::fail);
+}
+
+TEST_F(CaseRunnerTest, MissingRequirementIsUnsupportedAndNothingIsDrawn) {
+  std::string why;
+  ASSERT_TRUE(write_image(spec.golden, fake.image, why));
+  spec.requires = {{"GL_ARB_fake", {3, 3}}, {"gl >= 3.3", {3, 20}}};
+  CaseRunner check(fake, {RunMode::check, "", ""});
+  EXPECT_EQ(check.run(spec).verdict, Verdict::pass);
+  spec.requires.push_back({"GL_ARB_gpu_shader_fp64", {3, 40}});
+  size_t frames = fake.frames.size();
+  CaseResult r = check.run(spec);
+  EXPECT_EQ(r.verdict, Verdict::unsupported);
+  EXPECT_NE(r.message.find("GL_ARB_gpu_shader_fp64"), std::string::npos) << r.message;
+  EXPECT_EQ(fake.frames.size(), frames) << "an unsupported case must not be drawn";
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].column, 40);
+  spec.requires = {{"gl >= 4.5", {1, 1}}};
+  EXPECT_EQ(check.run(spec).verdict, Verdict::unsupported);
+  spec.requires = {{"egl", {1, 1}}};
+  EXPECT_EQ(check.run(spec).verdict, Verdict::unsupported);
 }
 
 TEST_F(CaseRunnerTest, RenderModeWritesTheRequestedFile) {

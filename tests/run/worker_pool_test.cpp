@@ -5,9 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 #include "run/worker_pool.h"
 
@@ -118,6 +123,163 @@ TEST(WorkerPool, ManyHangsInParallelStillFinishInTime) {
   for (auto& [i, r] : o.results) EXPECT_EQ(r.verdict, i % 2 == 0 ? Verdict::timeout : Verdict::pass) << i;
   EXPECT_LT(s, 3 * 0.3 + 1.0);
   EXPECT_TRUE(no_children_left());
+}
+
+// Processes whose parent is this test process, from /proc (no procps needed).
+int children_of_this_process() {
+  int n = 0;
+  const std::string me = std::to_string(::getpid());
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "stat");
+    std::string stat;
+    std::getline(in, stat);
+    size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    std::string state, ppid;
+    rest >> state >> ppid;
+    if (ppid == me && state != "Z") ++n;
+  }
+  return n;
+}
+
+int g_polls = 0;
+int poll_fails_after_two(pollfd* fds, nfds_t n, int timeout) {
+  if (++g_polls > 2) {
+    errno = EBADF;
+    return -1;
+  }
+  return ::poll(fds, n, timeout);
+}
+
+TEST(WorkerPool, PollFailureReportsEveryUnfinishedJobAndLeavesNoWorker) {
+  g_polls = 0;
+  PoolOptions opt;
+  opt.jobs = 2;
+  opt.timeout_s = 30;
+  opt.poll_fn = poll_fails_after_two;
+  std::map<size_t, CaseResult> got;
+  auto t0 = std::chrono::steady_clock::now();
+  run_pool(
+      10, opt,
+      [](size_t i) {
+        if (i >= 2) ::pause();  // would never finish on its own
+        return ok_result(i);
+      },
+      [](size_t i) {
+        CaseResult r;
+        r.name = "job" + std::to_string(i);
+        return r;
+      },
+      [&](size_t i, CaseResult&& r) { got[i] = std::move(r); });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  ASSERT_EQ(got.size(), 10u) << "every job needs a result";
+  int errors = 0;
+  for (auto& [i, r] : got) {
+    if (r.verdict == Verdict::error) {
+      ++errors;
+      EXPECT_NE(r.message.find("poll"), std::string::npos) << r.message;
+    }
+  }
+  EXPECT_GE(errors, 8);
+  EXPECT_EQ(children_of_this_process(), 0);
+  EXPECT_TRUE(no_children_left());
+}
+
+TEST(WorkerPool, SigtermMidBatchInterruptsTheRestAndKillsTheWorkers) {
+  PoolOptions opt;
+  opt.jobs = 2;
+  opt.timeout_s = 30;
+  std::map<size_t, CaseResult> got;
+  const pid_t self = ::getpid();
+  PoolRun ran = run_pool(
+      8, opt,
+      [self](size_t i) {
+        if (i == 3) {
+          ::usleep(200000);  // job 2 has finished by then
+          ::kill(self, SIGTERM);  // as `timeout` or Slurm would send it
+        }
+        if (i >= 3) ::pause();
+        return ok_result(i);
+      },
+      [](size_t i) {
+        CaseResult r;
+        r.name = "job" + std::to_string(i);
+        return r;
+      },
+      [&](size_t i, CaseResult&& r) { got[i] = std::move(r); });
+  EXPECT_TRUE(ran.interrupted);
+  EXPECT_EQ(ran.signal, SIGTERM);
+  ASSERT_EQ(got.size(), 8u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(got[i].verdict, Verdict::pass) << i;
+  for (size_t i = 4; i < 8; ++i) {
+    EXPECT_EQ(got[i].verdict, Verdict::interrupted) << i;
+    EXPECT_NE(got[i].message.find("SIGTERM"), std::string::npos) << got[i].message;
+  }
+  EXPECT_EQ(children_of_this_process(), 0);
+}
+
+TEST(WorkerPool, KillFromOutsideIsRetriedOnceThenAnInfrastructureError) {
+  // Job 0 is killed with SIGKILL by "someone else" once: retried, it passes.
+  // Job 1 is killed every time: an infrastructure error, not the job's crash.
+  char flag[] = "/tmp/sc_pool_killed_XXXXXX";
+  int fd = ::mkstemp(flag);
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  ::unlink(flag);
+  std::string marker = flag;
+  Outcome o = run(3, 1, 10, [&](size_t i) {
+    if (i == 0 && ::access(marker.c_str(), F_OK) != 0) {
+      std::FILE* f = std::fopen(marker.c_str(), "w");
+      if (f) std::fclose(f);
+      ::kill(::getpid(), SIGKILL);
+    }
+    if (i == 1) ::kill(::getpid(), SIGKILL);
+    return ok_result(i);
+  });
+  ::unlink(marker.c_str());
+  EXPECT_EQ(o.results[0].verdict, Verdict::pass) << o.results[0].message;
+  EXPECT_EQ(o.results[1].verdict, Verdict::error);
+  EXPECT_NE(o.results[1].message.find("infrastructure"), std::string::npos) << o.results[1].message;
+  EXPECT_EQ(o.results[2].verdict, Verdict::pass);
+  EXPECT_TRUE(no_children_left());
+}
+
+TEST(WorkerPool, AnExceptionFromTheCallbackStillKillsAndReapsTheWorkers) {
+  PoolOptions opt;
+  opt.jobs = 2;
+  opt.timeout_s = 30;
+  EXPECT_THROW(run_pool(
+                   6, opt,
+                   [](size_t i) {
+                     if (i > 0) ::pause();
+                     return ok_result(i);
+                   },
+                   [](size_t) { return CaseResult{}; },
+                   [](size_t, CaseResult&&) { throw std::runtime_error("report writer failed"); }),
+               std::runtime_error);
+  EXPECT_EQ(children_of_this_process(), 0);
+  EXPECT_TRUE(no_children_left());
+}
+
+TEST(WorkerPool, SetupHookRunsOnceInEachWorkerBeforeItsFirstJob) {
+  PoolOptions opt;
+  opt.jobs = 1;
+  static int setups = 0;  // per process: the worker's copy
+  opt.worker_setup = [] { ++setups; };
+  Outcome o;
+  run_pool(
+      3, opt,
+      [](size_t i) {
+        CaseResult r = ok_result(i);
+        r.message = std::to_string(setups);
+        return r;
+      },
+      [](size_t) { return CaseResult{}; }, [&](size_t i, CaseResult&& r) { o.results[i] = std::move(r); });
+  for (auto& [i, r] : o.results) EXPECT_EQ(r.message, "1") << "job " << i;
+  EXPECT_EQ(setups, 0) << "the hook must not run in the parent";
 }
 
 TEST(WorkerPool, MoreWorkersThanJobsIsFine) {

@@ -583,3 +583,51 @@ TEST(FindCaseFiles, FolderWithoutCasesWarns) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- expect, requires
+
+namespace {
+
+TEST_F(CaseLoaderTest, ExpectFailShortAndLongForms) {
+  CaseSpec a = load_ok(kShaders + "expect: fail\n");
+  EXPECT_TRUE(a.expect.fail);
+  EXPECT_EQ(a.expect.pos.line, 2);
+  CaseSpec b = load_ok(kShaders + "expect: {verdict: fail, on: softpipe, reason: 'Mesa bug 1234'}\n");
+  EXPECT_TRUE(b.expect.fail);
+  EXPECT_EQ(b.expect.on, "softpipe");
+  EXPECT_EQ(b.expect.reason, "Mesa bug 1234");
+  EXPECT_FALSE(load_ok(kShaders + "expect: pass\n").expect.fail);
+  expect_one_error(kShaders + "expect: maybe\n", "case-value", 2, 9, "expect", "'fail' or 'pass'");
+  expect_one_error(kShaders + "expect: {verdict: fail, when: x}\n", "case-unknown-key", 2, 25, "expect.when");
+  expect_one_error(kShaders + "expect: {on: softpipe}\n", "case-missing-key", 2, 9, "expect", "verdict");
+}
+
+TEST_F(CaseLoaderTest, RequiresBackendsExtensionsAndVersions) {
+  CaseSpec s = load_ok(kShaders + "requires: [egl, GL_ARB_gpu_shader_fp64, 'gl >= 4.1']\n");
+  ASSERT_EQ(s.requires.size(), 3u);
+  EXPECT_EQ(s.requires[1].text, "GL_ARB_gpu_shader_fp64");
+  EXPECT_EQ(s.requires[1].pos.column, 17);
+  EXPECT_EQ(load_ok(kShaders + "requires: osmesa\n").requires.size(), 1u);
+  expect_one_error(kShaders + "requires: [vulkan]\n", "case-value", 2, 12, "requires[0]", "unknown requirement");
+  expect_one_error(kShaders + "requires: ['gl >= four']\n", "case-value", 2, 12, "requires[0]");
+}
+
+TEST(FindCaseFiles, SkipsDotfilesAndOtherToolsYaml) {
+  TempDir dir;
+  dir.write("cases/a.yaml", "x");
+  dir.write("cases/sub/b.yml", "x");
+  dir.write("cases/.shadercheck-lint.yaml", "rules: {}");
+  dir.write("cases/.hidden/c.yaml", "x");
+  dir.write("cases/action.yml", "x");
+  dir.write("cases/notes.txt", "x");
+  Diagnostics ds;
+  std::vector<std::string> files = find_case_files({dir.str("cases")}, ds);
+  ASSERT_EQ(files.size(), 2u) << dump(ds);
+  EXPECT_NE(files[0].find("cases/a.yaml"), std::string::npos);
+  EXPECT_NE(files[1].find("cases/sub/b.yml"), std::string::npos);
+  EXPECT_TRUE(ds.empty()) << dump(ds);
+  // Named on the command line, a file is always taken.
+  EXPECT_EQ(find_case_files({dir.str("cases/action.yml")}, ds).size(), 1u);
+}
+
+}  // namespace

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "report/case_result.h"
+#include "run/case_result.h"
 #include "report/junit.h"
 #include "report/result_json.h"
+#include "core/text_util.h"
 #include "test_util.h"
 
 using namespace sc;
@@ -279,19 +280,23 @@ TEST(Junit, XmlEscape) {
 
 TEST(Junit, CountsAndStructure) {
   std::vector<CaseResult> rs = mixed_results();
-  std::string xml = run_report_junit(rs, summarize(rs, 2500), "my suite");
+  JunitContext ctx{"my suite", "2026-12-16T10:00:00", "ci-runner-3"};
+  std::string xml = run_report_junit(rs, summarize(rs, 2500), ctx);
   EXPECT_EQ(attr(xml, "testsuites", "tests"), 7);
-  EXPECT_EQ(attr(xml, "testsuites", "failures"), 2);  // fail, nonfinite
-  EXPECT_EQ(attr(xml, "testsuites", "errors"), 3);    // compile_error, timeout, crash
+  EXPECT_EQ(attr(xml, "testsuites", "failures"), 3);  // fail, nonfinite, compile_error
+  EXPECT_EQ(attr(xml, "testsuites", "errors"), 2);    // timeout, crash
   EXPECT_EQ(attr(xml, "testsuite", "tests"), 7);
-  EXPECT_EQ(attr(xml, "testsuite", "failures"), 2);
-  EXPECT_EQ(attr(xml, "testsuite", "errors"), 3);
+  EXPECT_EQ(attr(xml, "testsuite", "failures"), 3);
+  EXPECT_EQ(attr(xml, "testsuite", "errors"), 2);
   EXPECT_EQ(count_of(xml, "<testcase "), 7);
-  EXPECT_EQ(count_of(xml, "<failure "), 2);
-  EXPECT_EQ(count_of(xml, "<error "), 3);
+  EXPECT_EQ(count_of(xml, "<failure "), 3);
+  EXPECT_EQ(count_of(xml, "<error "), 2);
   EXPECT_NE(xml.find("name=\"my suite\""), std::string::npos);
+  EXPECT_NE(xml.find("timestamp=\"2026-12-16T10:00:00\" hostname=\"ci-runner-3\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("time=\"2.500\""), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<testcase name=\"b\" classname=\"cases/b.yaml\" time=\"0.020\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testcase name=\"b\" classname=\"shadercheck.cases\" file=\"cases/b.yaml\" time=\"0.020\""),
+            std::string::npos)
+      << xml;
   EXPECT_NE(xml.find("type=\"nonfinite\""), std::string::npos);
   EXPECT_NE(xml.find("type=\"compile_error\""), std::string::npos);
   if (!have_python()) GTEST_SKIP() << "python3 is needed to parse the XML";
@@ -304,7 +309,7 @@ TEST(Junit, EscapesEverythingUsersWrite) {
   r.file = "cases/<&>.yaml";
   r.message = "max error at x=1 <y> & \"z\"\x01\x02 tab\there\nline two";
   r.diagnostics.push_back(make_error("shaders/q&a.frag", 3, 1, "compile", "`<' unexpected \x1f here ]]>"));
-  std::string xml = run_report_junit({r}, summarize({r}, 1), "suite & <co>");
+  std::string xml = run_report_junit({r}, summarize({r}, 1), JunitContext{"suite & <co>"});
   EXPECT_EQ(xml.find("a<b"), std::string::npos);
   EXPECT_NE(xml.find("a&lt;b &amp; &quot;c&quot; &apos;d&apos;"), std::string::npos) << xml;
   EXPECT_NE(xml.find("]]&gt;"), std::string::npos) << xml;
@@ -312,6 +317,36 @@ TEST(Junit, EscapesEverythingUsersWrite) {
     unsigned char u = static_cast<unsigned char>(c);
     EXPECT_FALSE(u < 0x20 && u != '\n') << "raw control character " << int(u) << " in\n" << xml;
   }
+  if (!have_python()) GTEST_SKIP() << "python3 is needed to parse the XML";
+  EXPECT_EQ(xml_parse_error(xml), "") << xml;
+}
+
+TEST(Junit, ClassnameGroupsByFolder) {
+  EXPECT_EQ(junit_classname("cases/specular/specular-highlight.yaml"), "shadercheck.cases.specular");
+  EXPECT_EQ(junit_classname("./cases/../cases/basic/a.yaml"), "shadercheck.cases.basic");
+  EXPECT_EQ(junit_classname("a.yaml"), "shadercheck");
+  EXPECT_EQ(junit_classname("/abs/v1.2/x.yaml"), "shadercheck.abs.v1_2");
+}
+
+TEST(Junit, AttachmentsSkipsAndExpectedFailures) {
+  CaseResult diff = full_result();
+  diff.verdict = Verdict::fail;
+  diff.written = {"out/a.png", "out/a.diff.png"};
+  CaseResult skip = full_result();
+  skip.name = "needs-fp64";
+  skip.verdict = Verdict::unsupported;
+  skip.message = "needs GL_ARB_gpu_shader_fp64";
+  CaseResult xf = full_result();
+  xf.name = "driver-bug";
+  xf.verdict = Verdict::xfail;
+  std::vector<CaseResult> rs{diff, skip, xf};
+  std::string xml = run_report_junit(rs, summarize(rs, 1));
+  EXPECT_NE(xml.find("[[ATTACHMENT|/"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("out/a.diff.png]]"), std::string::npos) << xml;
+  EXPECT_EQ(attr(xml, "testsuite", "skipped"), 1);
+  EXPECT_EQ(attr(xml, "testsuite", "failures"), 1);
+  EXPECT_NE(xml.find("<skipped message=\"unsupported: needs GL_ARB_gpu_shader_fp64\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("expected failure"), std::string::npos) << xml;
   if (!have_python()) GTEST_SKIP() << "python3 is needed to parse the XML";
   EXPECT_EQ(xml_parse_error(xml), "") << xml;
 }

@@ -1,17 +1,14 @@
-// The outcome of one case: what every report prints and what a worker sends back
-// to the parent. Plain data.
+// The outcome of one case: what a worker computes, what the parent collects and
+// every report prints. Plain data, owned by the run layer; reports read it, the
+// worker IPC has its own codec (run/result_codec.h).
 #pragma once
 #include <string>
 #include <vector>
 
 #include "core/diagnostic.h"
+#include "core/verdict.h"
 
 namespace sc {
-
-enum class Verdict { pass, fail, nonfinite, compile_error, link_error, timeout, crash, error };
-
-const char* verdict_name(Verdict v);  // "pass", "compile_error", ...
-bool parse_verdict(const std::string& s, Verdict& out);
 
 struct CaseMetrics {
   bool present = false;
@@ -46,14 +43,18 @@ struct CaseResult {
   std::string renderer;          // GL_RENDERER; GL_VERSION
 };
 
-bool is_pass(const CaseResult& r);
-
 struct Summary {
   int total = 0;
-  int counts[8] = {};  // by Verdict
+  int counts[kVerdictCount] = {};  // by Verdict
+  int failures = 0;                // results whose verdict is_failure
+  bool interrupted = false;        // the run was stopped before every case finished
   double time_ms = 0;
 };
 
 Summary summarize(const std::vector<CaseResult>& results, double wall_ms);
+
+// What the process returns for these results (the worst verdict's exit class;
+// no results at all is a usage error).
+ExitStatus exit_status_of(const std::vector<CaseResult>& results);
 
 }  // namespace sc
