@@ -56,10 +56,11 @@ add_library(sc_result STATIC
 target_link_libraries(sc_result PUBLIC sc_core)
 
 add_library(sc_report STATIC
+  report/diagnostic_json.cpp
   report/result_json.cpp
   report/junit.cpp
   report/console.cpp)
-target_link_libraries(sc_report PUBLIC sc_core sc_result PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sc_report PUBLIC sc_core sc_result nlohmann_json::nlohmann_json)
 
 add_library(sc_run STATIC
   run/draw_case.cpp

@@ -12,6 +12,7 @@
 #include "grade/grade_job.h"
 #include "grade/grade_plan.h"
 #include "grade/journal.h"
+#include "report/grade_report.h"
 #include "grade/progress.h"
 #include "grade/submission.h"
 #include "run/interrupt.h"

@@ -1,7 +1,6 @@
-// The graded batch as plain data, and the writers of the batch-wide outputs:
-// gradebook.csv, results.json (everything), summary.md, and Gradescope's
-// results.json. Built in the parent from the journal only (grade_run.cpp), so a
-// resumed run writes exactly what an uninterrupted one would.
+// The graded batch as plain data, built in the parent from the journal only
+// (grade_run.cpp), so a resumed run writes exactly what an uninterrupted one
+// would. Its writers are in report/grade_report.h.
 #pragma once
 #include <string>
 #include <vector>
@@ -52,22 +51,5 @@ struct GradeBook {
   double wall_ms = 0;
   std::string renderer;
 };
-
-std::string gradebook_csv(const GradeBook& g);
-std::string results_json(const GradeBook& g);
-std::string summary_md(const GradeBook& g);
-// One student in Gradescope's results.json shape (../shared/design/grading.md).
-std::string gradescope_json(const GradeBook& g, const StudentOutcome& s);
-
-// Per-student reports (student_report.cpp). Image paths are relative to the
-// student's folder, where the reports are written.
-std::string student_report_md(const GradeBook& g, const StudentOutcome& s);
-std::string student_report_html(const GradeBook& g, const StudentOutcome& s);
-
-// Shared helpers.
-std::string points_text(double p);          // "2", "1.25"
-std::string csv_field(const std::string& s);
-// The Markdown shown for one case (verdict only for hidden cases).
-std::string case_output_md(const CaseOutcome& c, bool with_images);
 
 }  // namespace sc::grade

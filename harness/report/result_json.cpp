@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/diagnostic_json.h"
+
 #include <cmath>
 
 namespace sc {
@@ -13,10 +15,6 @@ using json = nlohmann::json;
 json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 double get_num(const json& j, double if_null) { return j.is_null() ? if_null : j.get<double>(); }
 
-json diag_json(const Diagnostic& d) {
-  return {{"file", d.file}, {"line", d.line}, {"column", d.column}, {"severity", severity_name(d.severity)},
-          {"rule", d.rule}, {"message", d.message}};
-}
 
 json to_json(const CaseResult& r) {
   json j;
@@ -44,7 +42,7 @@ json to_json(const CaseResult& r) {
                     {"readback", p.readback}, {"golden", p.golden},   {"compare", p.compare},
                     {"write", p.write}};
   j["diagnostics"] = json::array();
-  for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diag_json(d));
+  for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diagnostic_json(d));
   j["written"] = r.written;
   j["renderer"] = r.renderer;
   return j;
@@ -85,16 +83,7 @@ bool case_result_from_json(const std::string& text, CaseResult& out, std::string
     r.time_ms = j.at("time_ms");
     const json& p = j.at("phases_ms");
     r.phases = {p["load"], p["build"], p["draw"], p["readback"], p["golden"], p["compare"], p["write"]};
-    for (const json& d : j.at("diagnostics")) {
-      Diagnostic x;
-      x.file = d["file"];
-      x.line = d["line"];
-      x.column = d["column"];
-      parse_severity(d["severity"], x.severity);
-      x.rule = d["rule"];
-      x.message = d["message"];
-      r.diagnostics.push_back(std::move(x));
-    }
+    for (const json& d : j.at("diagnostics")) r.diagnostics.push_back(diagnostic_from_json(d));
     r.written = j.at("written").get<std::vector<std::string>>();
     r.renderer = j.at("renderer");
     out = std::move(r);
@@ -117,7 +106,7 @@ std::string run_report_json(const std::vector<CaseResult>& results, const Summar
                   {"verdicts", counts},
                   {"interrupted", s.interrupted},
                   {"time_ms", s.time_ms}};
-  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  return dump_json(j);
 }
 
 }  // namespace sc

@@ -11,7 +11,7 @@
 #include "core/text_util.h"
 #include "grade/assignment.h"
 #include "grade/grade_job.h"
-#include "grade/gradebook.h"
+#include "report/grade_report.h"
 #include "grade/integrity.h"
 #include "grade/journal.h"
 #include "grade/scoring.h"

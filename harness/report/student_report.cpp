@@ -4,7 +4,8 @@
 #include <sstream>
 
 #include "grade/grade_job.h"
-#include "grade/gradebook.h"
+#include "core/text_util.h"
+#include "report/grade_report.h"
 
 namespace sc::grade {
 namespace {
@@ -22,19 +23,7 @@ const char* verdict_word(const CaseOutcome& c) {
   }
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string html_escape(const std::string& s) { return xml_escape(s); }
 
 // Markdown code spans cannot break out of a fenced block unless a line starts with ```.
 std::string fence_safe(const std::string& s) {

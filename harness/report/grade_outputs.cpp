@@ -6,26 +6,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "grade/gradebook.h"
+#include "report/grade_report.h"
+#include "report/diagnostic_json.h"
 
 namespace sc::grade {
 namespace {
 
 using nlohmann::json;
 
-json diag_json(const Diagnostic& d) {
-  return json{{"file", d.file},     {"line", d.line},           {"column", d.column},
-              {"severity", severity_name(d.severity)}, {"rule", d.rule}, {"message", d.message},
-              {"text", format(d)}};
-}
-
-json diags_json(const Diagnostics& ds) {
-  json a = json::array();
-  for (const Diagnostic& d : ds) a.push_back(diag_json(d));
-  return a;
-}
-
-std::string dump(const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
+json diags_json(const Diagnostics& ds) { return diagnostics_json(ds); }
+std::string dump(const json& j) { return dump_json(j); }
 
 double round2(double v) { return std::round(v * 100.0) / 100.0; }
 

@@ -1,0 +1,29 @@
+// The outputs of `shadercheck grade`, written from the GradeBook (grade/gradebook.h):
+// gradebook.csv, results.json (everything), summary.md, Gradescope's results.json
+// and each student's report.md / report.html. Formatting only: every number and
+// verdict here was decided by the grade layer.
+#pragma once
+#include <string>
+
+#include "grade/gradebook.h"
+
+namespace sc::grade {
+
+std::string gradebook_csv(const GradeBook& g);
+std::string results_json(const GradeBook& g);
+std::string summary_md(const GradeBook& g);
+// One student in Gradescope's results.json shape (../shared/design/grading.md).
+std::string gradescope_json(const GradeBook& g, const StudentOutcome& s);
+
+// Per-student reports (student_report.cpp). Image paths are relative to the
+// student's folder, where the reports are written.
+std::string student_report_md(const GradeBook& g, const StudentOutcome& s);
+std::string student_report_html(const GradeBook& g, const StudentOutcome& s);
+
+// Shared helpers.
+std::string points_text(double p);          // "2", "1.25"
+std::string csv_field(const std::string& s);
+// The Markdown shown for one case (verdict only for hidden cases).
+std::string case_output_md(const CaseOutcome& c, bool with_images);
+
+}  // namespace sc::grade
