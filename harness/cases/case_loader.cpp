@@ -475,6 +475,10 @@ CaseLoad load_case_text(const std::string& text, const std::string& path) {
   }
   CaseSpec spec;
   spec.file = path;
+  if (!reader.check_structure(root)) {
+    result.diagnostics = std::move(reader.diagnostics);
+    return result;
+  }
   try {
     reader.document(root, spec);
   } catch (const YAML::Exception& e) {

@@ -27,6 +27,49 @@ void YamlReader::remember_null_values(const YAML::Node& map) {
     if (it->second.IsNull()) null_values_.emplace_back(it->second, it->first.Mark());
 }
 
+bool YamlReader::check_structure(const YAML::Node& root) {
+  // Iterative, so a hostile file cannot exhaust the stack here either.
+  struct Frame {
+    YAML::Node node;
+    size_t depth;
+  };
+  std::vector<YAML::Node> path;  // ancestors of the node being visited
+  std::vector<Frame> todo{{root, 0}};
+  long visited = 0;
+  while (!todo.empty()) {
+    Frame f = todo.back();
+    todo.pop_back();
+    path.resize(f.depth);
+    for (const YAML::Node& a : path)
+      if (a.is(f.node)) {
+        error(f.node, "(document)", "an alias refers to a node that contains it: the value would be infinite",
+              rule("invalid"));
+        return false;
+      }
+    if (++visited > kMaxNodes) {
+      error(f.node, "(document)",
+            "the document expands to more than " + std::to_string(kMaxNodes) + " values (aliases of aliases?)",
+            rule("invalid"));
+      return false;
+    }
+    if (static_cast<int>(f.depth) >= kMaxDepth) {
+      error(f.node, "(document)", "nested deeper than " + std::to_string(kMaxDepth) + " levels", rule("invalid"));
+      return false;
+    }
+    if (!f.node.IsMap() && !f.node.IsSequence()) continue;
+    path.push_back(f.node);
+    for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+      if (f.node.IsMap()) {
+        todo.push_back({it->first, f.depth + 1});
+        todo.push_back({it->second, f.depth + 1});
+      } else {
+        todo.push_back({*it, f.depth + 1});
+      }
+    }
+  }
+  return true;
+}
+
 bool YamlReader::check_map(const YAML::Node& n, const std::string& key_path,
                            const std::vector<std::string>& allowed) {
   if (!n.IsMap()) {

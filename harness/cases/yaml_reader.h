@@ -40,6 +40,15 @@ class YamlReader {
 
   std::string rule(const char* suffix) const { return kind_ + "-" + suffix; }
 
+  // Run first, on the whole document: an alias that contains itself
+  // (`a: &u {b: *u}`) would make every later walk recurse forever, and aliases
+  // of aliases can make a small file expand to billions of nodes. False (with
+  // an error at the offending node) for a cycle, nesting deeper than
+  // kMaxDepth, or more than kMaxNodes nodes counting every alias expansion.
+  bool check_structure(const YAML::Node& root);
+  static constexpr int kMaxDepth = 64;
+  static constexpr long kMaxNodes = 200000;
+
  private:
   std::string file_, kind_;
   std::vector<std::pair<YAML::Node, YAML::Mark>> null_values_;  // empty values and their keys' marks

@@ -1,3 +1,4 @@
+#include "cli/validators.h"
 #include "cli/batch_cli.h"
 
 #include <stdlib.h>
@@ -27,13 +28,18 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
   app.add_option("-j,--jobs", o.pool.jobs, "worker processes (default: number of cores)")
       ->check(CLI::Range(1, 256));
   app.add_option("--timeout", o.pool.timeout_s, "time limit per case in seconds (default 10)")
-      ->check(CLI::Range(0.05, 86400.0));
+      ->check(finite_range(0.05, 86400.0));
   app.add_option("--vertex", o.vertex_override, "use this vertex shader for every case's main object");
   app.add_option("--fragment", o.fragment_override, "use this fragment shader for every case's main object");
   app.add_option("--json", cli.json_path, "write a JSON report to FILE");
   app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE");
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
   add_renderer_option(app, o.setup.renderer);
+  o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
+  app.add_option("--memory-limit", o.setup.memory_limit_mb,
+                 "address-space limit per worker in MiB (default " + std::to_string(kDefaultWorkerMemoryMb) +
+                     "; 0 = none): a case that needs more is a crash of that case, not of the machine")
+      ->check(CLI::Range(0L, 1L << 22));
 }
 
 bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "core/exit_status.h"
@@ -36,7 +37,7 @@ int cmd_grade(int argc, char** argv) {
                  "$SHADERCHECK_GRADESCOPE_RESULTS)");
   app.add_option("-j,--jobs", o.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
   app.add_option("--timeout", o.timeout_s, "time limit per student and case in seconds (default: the assignment's, 10)")
-      ->check(CLI::Range(0.05, 86400.0));
+      ->check(finite_range(0.05, 86400.0));
   app.add_option("--memory-limit", o.memory_limit_mb,
                  "address-space limit per worker in MiB (default 2048; 0 = none)")
       ->check(CLI::Range(0L, 1L << 22));

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "accuracy/mutation_run.h"
+#include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "core/exit_status.h"
@@ -61,8 +62,10 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--cases", cases, "case files or folders (the suite)")->required();
   app.add_option("--shader", only, "mutate only this shader (file name or path; repeatable)");
   app.add_option("-j,--jobs", pool.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
-  app.add_option("--timeout", pool.timeout_s, "time limit per mutant and case in seconds (default 10)");
-  app.add_option("--min-score", min_score, "exit 1 below this mutation score in percent (default 100)");
+  app.add_option("--timeout", pool.timeout_s, "time limit per mutant and case in seconds (default 10)")
+      ->check(finite_range(0.05, 86400.0));
+  app.add_option("--min-score", min_score, "exit 1 below this mutation score in percent (default 100)")
+      ->check(finite_range(0, 100));
   app.add_option("--driver", driver, "GALLIUM_DRIVER for the workers (llvmpipe, softpipe)");
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
@@ -97,6 +100,7 @@ int cmd_mutate(int argc, char** argv) {
   MutationOptions options;
   options.pool = pool;
   options.setup.renderer.driver = driver;
+  options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   options.only = only;
   MutationReport r = run_mutation(specs, options);
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";

@@ -1,3 +1,4 @@
+#include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 
@@ -7,10 +8,12 @@ int cmd_render(int argc, char** argv) {
   CLI::App app{"Render one case to an image file (.png: clamped and quantised to 8 bits; .exr: 32-bit float).",
                "shadercheck render"};
   BatchCli cli;
+  cli.options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   std::string case_path;
   app.add_option("case", case_path, "the case file")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", cli.options.run.render_output, "the image to write (.png or .exr)")->required();
-  app.add_option("--timeout", cli.options.pool.timeout_s, "time limit in seconds (default 10)");
+  app.add_option("--timeout", cli.options.pool.timeout_s, "time limit in seconds (default 10)")
+      ->check(finite_range(0.05, 86400.0));
   app.add_option("--vertex", cli.options.vertex_override, "use this vertex shader for the main object");
   app.add_option("--fragment", cli.options.fragment_override, "use this fragment shader for the main object");
   int status = 0;

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "accuracy/sweep_run.h"
+#include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "core/exit_status.h"
@@ -21,6 +22,7 @@ int cmd_sweep(int argc, char** argv) {
   SweepOptions o;
   unsigned cores = std::thread::hardware_concurrency();
   o.pool.jobs = cores ? static_cast<int>(cores) : 1;
+  o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   std::vector<std::string> comparators;
   std::string csv_path;
   bool quiet = false;
@@ -32,7 +34,8 @@ int cmd_sweep(int argc, char** argv) {
   app.add_option("--mutant-stride", o.mutant_stride, "use every Nth mutant only (default 1: all)")
       ->check(CLI::Range(1, 1000));
   app.add_option("-j,--jobs", o.pool.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
-  app.add_option("--timeout", o.pool.timeout_s, "time limit per job in seconds (default 10)");
+  app.add_option("--timeout", o.pool.timeout_s, "time limit per job in seconds (default 10)")
+      ->check(finite_range(0.05, 86400.0));
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
   app.add_flag("-q,--quiet", quiet, "no progress on standard error");
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "accuracy/golden_check.h"
 #include "accuracy/reference_render.h"
@@ -11,7 +12,12 @@
 #include "cli/commands.h"
 #include "core/exit_status.h"
 #include "image/image_io.h"
+#include "cli/validators.h"
+#include "core/text_util.h"
 #include "run/batch.h"
+#include "run/interrupt.h"
+#include "run/worker_pool.h"
+#include "run/worker_setup.h"
 
 namespace fs = std::filesystem;
 
@@ -28,6 +34,53 @@ std::vector<std::string> accepted_goldens(const CaseSpec& spec) {
   return out;
 }
 
+// One case, in a worker: the reference, then every accepted golden against it.
+// Each golden's line goes into a diagnostic (note: agrees, error: disagrees).
+CaseResult verify_case(const CaseSpec& spec, const std::string& out_dir) {
+  CaseResult r;
+  r.name = spec.name;
+  r.file = spec.file;
+  ReferenceImage ref = render_reference(spec);
+  if (!ref.ok) {
+    r.verdict = Verdict::unsupported;
+    r.message = ref.error;
+    return r;
+  }
+  std::vector<std::string> goldens = accepted_goldens(spec);
+  if (goldens.empty()) {
+    r.verdict = Verdict::fail;
+    r.message = "the case names no golden";
+    return r;
+  }
+  std::string why;
+  if (!out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    std::string path = (fs::path(out_dir) / (safe_file_stem(spec.name) + ".ref.png")).string();
+    if (write_image(path, reference_as_image(ref), why)) r.written.push_back(path);
+  }
+  r.verdict = Verdict::pass;
+  for (const std::string& g : goldens) {
+    Image golden;
+    if (!read_image(g, golden, why)) {
+      r.verdict = Verdict::fail;
+      r.diagnostics.push_back(make_error(g, 0, 0, "verify-golden", why));
+      continue;
+    }
+    const bool is8 = image_format_of(g) == ImageFormat::png;
+    GoldenCheck c = check_golden(ref, golden, is8);
+    const bool ok = c.outcome == GoldenCheck::Outcome::pass;
+    if (!ok) r.verdict = Verdict::fail;
+    r.diagnostics.push_back(Diagnostic{g, 0, 0, ok ? Severity::note : Severity::error, "verify-golden", c.message});
+    if (!ok && !out_dir.empty() && golden.width == ref.width && golden.height == ref.height) {
+      std::string path = (fs::path(out_dir) / (safe_file_stem(spec.name) + ".refdiff.png")).string();
+      if (write_image(path, amplified_difference(reference_as_image(ref), golden, 8.0f), why))
+        r.written.push_back(path);
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 int cmd_verify_golden(int argc, char** argv) {
@@ -38,14 +91,27 @@ int cmd_verify_golden(int argc, char** argv) {
   std::vector<std::string> paths;
   std::string out_dir;
   bool quiet = false;
+  PoolOptions pool;
+  unsigned cores = std::thread::hardware_concurrency();
+  pool.jobs = cores ? static_cast<int>(cores) : 1;
+  pool.timeout_s = 60;
+  WorkerSetup setup;
+  setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   app.add_option("paths", paths, "case files or folders (default: cases)");
   app.add_option("--out", out_dir, "write each reference (NAME.ref.png) and its difference with the golden "
                                    "(NAME.refdiff.png, x8) into DIR");
+  app.add_option("-j,--jobs", pool.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
+  app.add_option("--timeout", pool.timeout_s, "time limit per case in seconds (default 60)")
+      ->check(finite_range(0.05, 86400.0));
+  app.add_option("--memory-limit", setup.memory_limit_mb, "address-space limit per worker in MiB (0 = none)")
+      ->check(CLI::Range(0L, 1L << 22));
   app.add_flag("-q,--quiet", quiet, "print only goldens that do not pass, and the summary");
   app.footer("Interior pixels must be within 0.5/255 + 2e-5 of the reference; pixels within 1 px of a\n"
              "silhouette or cube edge may differ, at most max(4, 1 % of them). Cases whose shaders have no\n"
-             "reference model are reported as UNSUPPORTED and do not fail.\n"
-             "Exit status: 0 every golden agrees; 1 some golden disagrees or is missing; 2 usage or case-file error.");
+             "reference model are reported as UNSUPPORTED and do not fail. Each case runs in a worker with\n"
+             "a time and memory limit (a golden that never ends to read is a timeout, not a hang).\n"
+             "Exit status: 0 every golden agrees; 1 some golden disagrees, is missing or timed out; 2 usage\n"
+             "or case-file error; 130 interrupted.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   if (paths.empty()) paths.push_back("cases");
@@ -63,49 +129,39 @@ int cmd_verify_golden(int argc, char** argv) {
     std::cerr << "shadercheck verify-golden: error: no cases found\n";
     return to_int(ExitStatus::usage);
   }
+  InterruptScope interrupts;
+  pool.worker_setup = worker_setup_hook(setup);
+  std::vector<CaseResult> results(specs.size());
+  PoolRun ran = run_pool(
+      specs.size(), pool, [&](size_t i) { return verify_case(specs[i], out_dir); },
+      [&](size_t i) {
+        CaseResult r;
+        r.name = specs[i].name;
+        r.file = specs[i].file;
+        return r;
+      },
+      [&](size_t i, CaseResult&& r) { results[i] = std::move(r); });
   int pass = 0, fail = 0, unsupported = 0;
-  for (const CaseSpec& spec : specs) {
-    ReferenceImage ref = render_reference(spec);
-    if (!ref.ok) {
+  for (const CaseResult& r : results) {
+    if (r.verdict == Verdict::unsupported) {
       ++unsupported;
-      std::cout << "UNSUPPORTED: " << spec.name << ": " << ref.error << "\n";
+      std::cout << "UNSUPPORTED: " << r.name << ": " << r.message << "\n";
       continue;
     }
-    std::vector<std::string> goldens = accepted_goldens(spec);
-    if (goldens.empty()) {
+    if (r.diagnostics.empty()) {  // nothing per golden: the case itself failed (no golden, timeout, crash)
       ++fail;
-      std::cout << "FAIL: " << spec.name << ": the case names no golden\n";
+      std::cout << verdict_info(r.verdict).label << ": " << r.name << ": " << r.message << "\n";
       continue;
     }
-    if (!out_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(out_dir, ec);
-      std::string why;
-      if (!write_image((fs::path(out_dir) / (spec.name + ".ref.png")).string(), reference_as_image(ref), why))
-        std::cerr << out_dir << ": error: " << why << "\n";
-    }
-    for (const std::string& g : goldens) {
-      Image golden;
-      std::string why;
-      if (!read_image(g, golden, why)) {
-        ++fail;
-        std::cout << "FAIL: " << spec.name << " (" << g << "): " << why << "\n";
-        continue;
-      }
-      const bool is8 = image_format_of(g) == ImageFormat::png;
-      GoldenCheck c = check_golden(ref, golden, is8);
-      const bool ok = c.outcome == GoldenCheck::Outcome::pass;
+    for (const Diagnostic& d : r.diagnostics) {
+      const bool ok = d.severity == Severity::note;
       ok ? ++pass : ++fail;
-      if (!ok || !quiet) std::cout << (ok ? "PASS: " : "FAIL: ") << spec.name << " (" << g << "): " << c.message << "\n";
-      if (!ok && !out_dir.empty() && golden.width == ref.width && golden.height == ref.height) {
-        Image want = reference_as_image(ref);
-        write_image((fs::path(out_dir) / (spec.name + ".refdiff.png")).string(),
-                    amplified_difference(want, is8 ? golden : golden, 8.0f), why);
-      }
+      if (!ok || !quiet) std::cout << (ok ? "PASS: " : "FAIL: ") << r.name << " (" << d.file << "): " << d.message << "\n";
     }
   }
   std::cout << "\n" << pass << " goldens agree with the reference, " << fail << " disagree, " << unsupported
             << " cases have no reference model\n";
+  if (ran.interrupted) return to_int(ExitStatus::interrupted);
   return to_int(fail ? ExitStatus::failed : ExitStatus::ok);
 }
 

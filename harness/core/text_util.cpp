@@ -8,6 +8,9 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
 namespace sc {
@@ -38,16 +41,43 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best_d <= limit ? best : std::string();
 }
 
-bool read_text_file(const std::string& path, std::string& out, std::string* error) {
+bool read_text_file(const std::string& path, std::string& out, std::string* error, size_t max_bytes) {
   out.clear();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = std::strerror(errno);
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
     return false;
+  };
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return fail(std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return fail(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) return fail("not a regular file");
+  // /proc and /sys hold "regular" files whose contents are the process's
+  // environment, memory maps and the like: never input, and never quoted back.
+  struct statfs fsinfo {};
+  if (::fstatfs(fd, &fsinfo) == 0 && (fsinfo.f_type == 0x9fa0 /* proc */ || fsinfo.f_type == 0x62656572 /* sysfs */))
+    return fail("a file of the kernel's /proc or /sys is not an input");
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
+    return fail("the file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+  int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  char buf[65536];
+  for (;;) {
+    ssize_t n = ::read(fd, buf, sizeof(buf));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(std::strerror(errno));
+    if (n == 0) break;
+    out.append(buf, static_cast<size_t>(n));
+    if (out.size() > max_bytes) {
+      out.clear();
+      return fail("the file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+    }
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
   return true;
 }
 

@@ -11,8 +11,13 @@ size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate closest to `word` if it is close enough to be a plausible typo, else "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
-// Reads a whole file; returns false (and leaves `out` empty) when it cannot.
-bool read_text_file(const std::string& path, std::string& out, std::string* error = nullptr);
+// Reads a whole file; returns false (and leaves `out` empty, `error` set) when
+// it cannot. Inputs come from users and pull requests: only regular files are
+// read (not FIFOs, devices or /proc and /sys entries, even through a link),
+// and at most `max_bytes`.
+inline constexpr size_t kMaxInputBytes = 64u << 20;
+bool read_text_file(const std::string& path, std::string& out, std::string* error = nullptr,
+                    size_t max_bytes = kMaxInputBytes);
 
 // Writes `data` to `path` through a temporary file and rename, so a reader never
 // sees half a file.

@@ -294,6 +294,10 @@ AssignmentLoad load_assignment_text(const std::string& text, const std::string& 
     out.diagnostics.push_back(make_error(path, e.mark.line + 1, e.mark.column + 1, "assignment-syntax", e.msg));
     return out;
   }
+  if (!reader.check_structure(root)) {
+    out.diagnostics = std::move(reader.diagnostics);
+    return out;
+  }
   try {
     reader.document(root, out.assignment);
   } catch (const YAML::Exception& e) {

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace sc {
@@ -24,6 +27,18 @@ ImageFormat image_format_of(const std::string& path) {
 }
 
 bool read_image(const std::string& path, Image& out, std::string& error) {
+  // A golden comes from a case file, which may come from a stranger: only a
+  // regular file (after links) is read, so a FIFO, /dev/zero or /proc entry
+  // cannot hang or flood the reader.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    error = "cannot read image " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    error = "cannot read image " + path + ": not a regular file";
+    return false;
+  }
   // Values go to and from disk as they are: no (un)premultiplying by alpha.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
@@ -35,6 +50,13 @@ bool read_image(const std::string& path, Image& out, std::string& error) {
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > 4) {
     error = "unsupported image " + path + " (" + std::to_string(spec.nchannels) + " channels)";
+    return false;
+  }
+  // The header is checked before any pixel is decoded: a 1 MB PNG can claim
+  // 20000x20000 pixels (6 GB as floats).
+  if (static_cast<long long>(spec.width) * spec.height > kMaxImagePixels || spec.depth > 1) {
+    error = "image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+            " pixels, over the limit of " + std::to_string(kMaxImagePixels) + " (4096x4096)";
     return false;
   }
   Image img(spec.width, spec.height, spec.nchannels);

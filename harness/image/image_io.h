@@ -13,8 +13,12 @@ namespace sc {
 enum class ImageFormat { png, exr, unknown };
 ImageFormat image_format_of(const std::string& path);
 
+// The largest image read: the largest case (4096x4096, the case loader's limit).
+inline constexpr long long kMaxImagePixels = 4096LL * 4096LL;
+
 // Reads any image OIIO can read into float RGBA (or the file's channel count).
-// 8-bit files come back as value / 255.
+// 8-bit files come back as value / 255. Refuses what is not a regular file and
+// images whose header claims more than kMaxImagePixels, before decoding.
 bool read_image(const std::string& path, Image& out, std::string& error);
 
 // Writes `img` as PNG (quantised) or EXR (float) by the file's extension,

@@ -31,7 +31,7 @@ std::string GoldenDigests::default_dir() {
 
 bool GoldenDigests::file_key(const std::string& golden_path, Digest& key) const {
   std::string bytes;
-  if (!read_text_file(golden_path, bytes)) return false;
+  if (!read_text_file(golden_path, bytes, nullptr, 1u << 30)) return false;
   key = digest_of(bytes.data(), bytes.size());
   return true;
 }

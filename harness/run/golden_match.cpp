@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <filesystem>
 
 #include "image/image_io.h"
 
@@ -128,8 +129,10 @@ GoldenMatch match_goldens(const CaseSpec& spec, const std::vector<GoldenCandidat
       m.verdict = Verdict::error;
       m.message = why;
       m.golden = nullptr;
-      m.problem = make_error(spec.file, g.pos.line, g.pos.column, "case-missing-file",
-                             "golden: " + why + " (create it with `shadercheck bless`)");
+      std::error_code ec;
+      const bool missing = !std::filesystem::exists(g.path, ec);
+      m.problem = make_error(spec.file, g.pos.line, g.pos.column, missing ? "case-missing-file" : "case-golden-unreadable",
+                             "golden: " + why + (missing ? " (create it with `shadercheck bless`)" : ""));
       m.has_problem = true;
       return m;
     }

@@ -13,6 +13,12 @@
 
 namespace sc {
 
+// The address-space limit of a worker unless a command says otherwise: room for
+// llvmpipe, its JIT and the largest case (4096x4096 RGBA32F renders, goldens and
+// comparison buffers), while a shader or golden that would take the machine's
+// memory fails its own case instead.
+inline constexpr long kDefaultWorkerMemoryMb = 8192;
+
 struct WorkerSetup {
   RendererConfig renderer;
   long memory_limit_mb = 0;  // RLIMIT_AS; 0 = none
