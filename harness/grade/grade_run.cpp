@@ -1,6 +1,11 @@
 #include "grade/grade_run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <chrono>
@@ -89,6 +94,23 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   }
   const fs::path outp(out_dir);
   const std::string work_dir = (outp / ".work").string();
+  // One grader per output folder: two runs appending to one journal tore its
+  // lines and lost jobs. The lock goes with the process, however it ends.
+  const std::string lock_path = (outp / ".lock").string();
+  int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    err << format(make_error(out_dir, 0, 0, "usage",
+                             lock_fd < 0 ? "cannot lock the output folder: " + std::string(std::strerror(errno))
+                                         : "another `shadercheck grade` is writing to this output folder; wait "
+                                           "for it to finish or use another --out"))
+        << "\n";
+    if (lock_fd >= 0) ::close(lock_fd);
+    return to_int(ExitStatus::usage);
+  }
+  struct Unlock {
+    int fd;
+    ~Unlock() { ::close(fd); }
+  } unlock{lock_fd};
 
   Diagnostics problems;
   std::vector<Submission> subs;
@@ -216,10 +238,16 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   std::snprintf(line, sizeof(line), "graded %zu submission%s: %d jobs (%d run, %d from the journal) in %.2f s\n",
                 subs.size(), subs.size() == 1 ? "" : "s", book.jobs_total, book.jobs_run, book.jobs_resumed,
                 book.wall_ms / 1000.0);
-  out << line << "wrote " << (outp / "gradebook.csv").string() << ", results.json, summary.md and "
-      << book.students.size() << " student report" << (book.students.size() == 1 ? "" : "s") << " in "
-      << (outp / "students").string() << "\n";
-  if (opt.gradescope) out << "wrote " << opt.gradescope_results << "\n";
+  out << line;
+  if (write_failed) {
+    out << "some outputs could not be written (see the errors above): nothing in "
+        << outp.string() << " can be trusted until a run succeeds\n";
+  } else {
+    out << "wrote " << (outp / "gradebook.csv").string() << ", results.json, summary.md and "
+        << book.students.size() << " student report" << (book.students.size() == 1 ? "" : "s") << " in "
+        << (outp / "students").string() << "\n";
+    if (opt.gradescope) out << "wrote " << opt.gradescope_results << "\n";
+  }
   if (ran.interrupted) {
     err << "shadercheck grade: interrupted by " << signal_name(ran.signal)
         << ": the outputs hold the jobs that finished; run the same command again to grade the rest\n";

@@ -100,4 +100,30 @@ base_case same "$G/basic-lit-rotated.png"; mv "$TMP/c/same.yaml" "$TMP/c/b/same.
 scenario same-names-out 30 1 "$SHADERCHECK" run "$TMP/c/a" "$TMP/c/b" --no-lint --out "$TMP/out/imgs"
 n=$(ls "$TMP/out/imgs" | grep -c 'diff.png$' || true)
 [ "$n" -eq 2 ] || { ls "$TMP/out/imgs" >&2; fail "same-names-out: $n difference images, want 2"; }
+# Two graders into one --out: the second is refused (the first holds the lock).
+mkdir -p "$TMP/subs/alice" "$TMP/g"
+cp "$S/basic_lighting.vert" "$S/basic_lighting.frag" "$TMP/subs/alice/"
+flock "$TMP/g/.lock" sleep 20 &
+holder=$!
+sleep 0.3
+scenario grade-same-out 10 2 "$SHADERCHECK" grade "$SOURCE_DIR/assignments/lab09.yaml" --submissions "$TMP/subs" --out "$TMP/g"
+grep -q "another \`shadercheck grade\` is writing to this output folder" "$TMP/out/grade-same-out.log" ||
+  fail "grade-same-out: no clear message"
+kill "$holder" 2>/dev/null || true
+wait "$holder" 2>/dev/null || true
+
+# A full disk: grade says the outputs are not to be trusted instead of listing
+# files it could not write (needs a small tmpfs: root with mount rights).
+mkdir -p "$TMP/full"
+if mount -t tmpfs -o size=24k tmpfs "$TMP/full" 2>/dev/null; then
+  status=0
+  "$SHADERCHECK" grade "$SOURCE_DIR/assignments/lab09.yaml" --submissions "$TMP/subs" --out "$TMP/full/g" \
+    >"$TMP/out/full.log" 2>&1 || status=$?
+  umount "$TMP/full"
+  [ "$status" -eq 2 ] || { cat "$TMP/out/full.log" >&2; fail "full disk: exit $status, want 2"; }
+  if grep -q "^wrote " "$TMP/out/full.log"; then fail "full disk: claims to have written its outputs"; fi
+  echo "ok: grade on a full disk (exit 2)"
+else
+  echo "skip: full-disk scenario (cannot mount a tmpfs here)"
+fi
 echo "ok: every hostile scenario"
