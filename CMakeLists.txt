@@ -21,6 +21,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)  # the worker sandbox (run/sandbox.cpp)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 # OpenImageIO 2.4's exported include dirs name opencv4's folder, which only exists
 # with libopencv-core-dev installed; drop the folders that do not exist.
