@@ -69,10 +69,11 @@ add_library(sc_run STATIC
   run/golden_match.cpp
   run/worker_pool.cpp
   run/worker_setup.cpp
+  run/sandbox.cpp
   run/interrupt.cpp
   run/result_codec.cpp
   run/batch.cpp)
-target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint)
+target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint PRIVATE PkgConfig::SECCOMP)
 
 add_executable(shadercheck
   cli/main.cpp

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Runner layer: the worker pool (isolation) and the case runner on a fake renderer.
-add_executable(run_tests run/worker_pool_test.cpp run/case_runner_test.cpp run/golden_match_test.cpp)
+add_executable(run_tests run/worker_pool_test.cpp run/case_runner_test.cpp run/golden_match_test.cpp run/sandbox_test.cpp)
 target_link_libraries(run_tests PRIVATE sc_run GTest::gtest_main)
 target_compile_definitions(run_tests PRIVATE SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(run_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60)

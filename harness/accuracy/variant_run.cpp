@@ -38,7 +38,7 @@ bool same_pixels(const Image& a, const Image& b) {
 }
 
 struct WorkerState {
-  explicit WorkerState(const RendererConfig& c) : renderer(c) {}
+  explicit WorkerState(const WorkerSetup& s) : renderer(s) {}
   WorkerRenderer renderer;
   std::unique_ptr<CaseRenderer> cases;
   std::string error;
@@ -108,9 +108,20 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
                                          const std::vector<VariantJob>& jobs, const VariantRunOptions& options,
                                          const VariantProgress& progress) {
   // Built lazily in each worker, after the fork (GL threads do not survive fork).
-  auto state = std::make_shared<WorkerState>(options.setup.renderer);
+  // The sandbox admits the cases' inputs and every variant's shaders; the sweep
+  // times golden decoding through a temporary PNG, so it may write the temp folder.
+  WorkerSetup setup = options.setup;
+  for (const CaseSpec& s : specs) allow_case_inputs(s, setup.sandbox);
+  for (const Variant& v : variants) {
+    CaseSpec files;
+    for (const auto& [from, to] : v.replace) files.objects.push_back(ObjectSpec{"", {to, "", {}, {}}, {}, {}});
+    files.objects.push_back(ObjectSpec{"", {v.vertex_override, v.fragment_override, {}, {}}, {}, {}});
+    allow_case_inputs(files, setup.sandbox);
+  }
+  if (options.golden_from_reference) setup.sandbox.write_paths.push_back(fs::temp_directory_path().string());
+  auto state = std::make_shared<WorkerState>(setup);
   PoolOptions pool = options.pool;
-  pool.worker_setup = worker_setup_hook(options.setup);
+  pool.worker_setup = worker_setup_hook(setup);
   JobFn job = [&, state](size_t i) -> CaseResult {
     const VariantJob& j = jobs[i];
     JobOutcome o;

@@ -36,6 +36,8 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
   add_renderer_option(app, o.setup.renderer);
   o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
+  app.add_flag("!--no-sandbox", o.sandbox,
+               "let workers keep their file, network and process rights (docs/SECURITY.md: only for trusted shaders)");
   app.add_option("--memory-limit", o.setup.memory_limit_mb,
                  "address-space limit per worker in MiB (default " + std::to_string(kDefaultWorkerMemoryMb) +
                      "; 0 = none): a case that needs more is a crash of that case, not of the machine")

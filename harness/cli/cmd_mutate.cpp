@@ -58,7 +58,7 @@ int cmd_mutate(int argc, char** argv) {
   pool.jobs = cores ? static_cast<int>(cores) : 1;
   std::string json_path, driver;
   double min_score = 100;
-  bool list = false, verbose = false;
+  bool list = false, verbose = false, sandbox = true;
   app.add_option("--cases", cases, "case files or folders (the suite)")->required();
   app.add_option("--shader", only, "mutate only this shader (file name or path; repeatable)");
   app.add_option("-j,--jobs", pool.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
@@ -69,6 +69,7 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--driver", driver, "GALLIUM_DRIVER for the workers (llvmpipe, softpipe)");
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
+  app.add_flag("!--no-sandbox", sandbox, "let workers keep their file, network and process rights");
   app.add_flag("-v,--verbose", verbose, "also list killed and invalid mutants");
   app.footer("A mutant is killed when some case does not pass; unobservable when every case renders it identically\n"
              "to the reference shaders after 8-bit quantisation (not counted); invalid when it does not compile.\n"
@@ -101,6 +102,7 @@ int cmd_mutate(int argc, char** argv) {
   options.pool = pool;
   options.setup.renderer.driver = driver;
   options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
+  options.setup.sandbox = worker_sandbox_base(sandbox);
   options.only = only;
   MutationReport r = run_mutation(specs, options);
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";

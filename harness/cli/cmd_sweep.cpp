@@ -23,6 +23,8 @@ int cmd_sweep(int argc, char** argv) {
   unsigned cores = std::thread::hardware_concurrency();
   o.pool.jobs = cores ? static_cast<int>(cores) : 1;
   o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
+  bool sandbox = true;
+  app.add_flag("!--no-sandbox", sandbox, "let workers keep their file, network and process rights");
   std::vector<std::string> comparators;
   std::string csv_path;
   bool quiet = false;
@@ -42,6 +44,7 @@ int cmd_sweep(int argc, char** argv) {
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
+  o.setup.sandbox = worker_sandbox_base(sandbox);
   if (!comparators.empty()) {
     o.comparators.clear();
     for (const std::string& c : comparators) {

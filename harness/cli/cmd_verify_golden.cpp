@@ -106,6 +106,8 @@ int cmd_verify_golden(int argc, char** argv) {
   app.add_option("--memory-limit", setup.memory_limit_mb, "address-space limit per worker in MiB (0 = none)")
       ->check(CLI::Range(0L, 1L << 22));
   app.add_flag("-q,--quiet", quiet, "print only goldens that do not pass, and the summary");
+  bool sandbox = true;
+  app.add_flag("!--no-sandbox", sandbox, "let workers keep their file, network and process rights");
   app.footer("Interior pixels must be within 0.5/255 + 2e-5 of the reference; pixels within 1 px of a\n"
              "silhouette or cube edge may differ, at most max(4, 1 % of them). Cases whose shaders have no\n"
              "reference model are reported as UNSUPPORTED and do not fail. Each case runs in a worker with\n"
@@ -130,6 +132,11 @@ int cmd_verify_golden(int argc, char** argv) {
     return to_int(ExitStatus::usage);
   }
   InterruptScope interrupts;
+  // Workers read goldens a pull request may have replaced: sandboxed from the start (no renderer).
+  setup.sandbox = worker_sandbox_base(sandbox);
+  for (const CaseSpec& s : specs) allow_case_inputs(s, setup.sandbox);
+  if (!out_dir.empty()) setup.sandbox.write_paths.push_back(out_dir);
+  setup.sandbox_at_start = true;
   pool.worker_setup = worker_setup_hook(setup);
   std::vector<CaseResult> results(specs.size());
   PoolRun ran = run_pool(

@@ -122,8 +122,8 @@ struct GradeWorker::LintState {
   std::unique_ptr<lint::Linter> linter;
 };
 
-GradeWorker::GradeWorker(RendererConfig renderer)
-    : renderer_(std::move(renderer)), lint_(std::make_unique<LintState>()) {}
+GradeWorker::GradeWorker(const WorkerSetup& setup)
+    : renderer_(setup), lint_(std::make_unique<LintState>()) {}
 GradeWorker::~GradeWorker() = default;
 
 CaseResult GradeWorker::run(const JobSpec& job) {

@@ -48,7 +48,7 @@ struct JobSpec {
 
 class GradeWorker {
  public:
-  explicit GradeWorker(RendererConfig renderer = {});
+  explicit GradeWorker(const WorkerSetup& setup = {});
   ~GradeWorker();
   CaseResult run(const JobSpec& job);
 

@@ -170,12 +170,19 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
       for (const GradedCase& c : e.cases) largest = std::max(largest, static_cast<long>(c.spec.width) * c.spec.height);
     setup.renderer.threads = llvmpipe_threads(opt.jobs, largest);
   }
+  // The sandbox admits the assignment's cases, the submissions and their
+  // grading copies; images are written under the output folder.
+  setup.sandbox = worker_sandbox_base(opt.sandbox);
+  for (const Exercise& e : a.exercises)
+    for (const GradedCase& c : e.cases) allow_case_inputs(c.spec, setup.sandbox);
+  setup.sandbox.read_paths.push_back(fs::absolute(sub_root).string());
+  setup.sandbox.write_paths.push_back(fs::absolute(outp).string());
   pool.worker_setup = worker_setup_hook(setup);
   // Each worker makes its renderer on its first job, after the fork (GL drivers
   // start threads, and threads do not survive fork).
   auto worker = std::make_shared<std::unique_ptr<GradeWorker>>();
   JobFn job_fn = [&, worker](size_t k) -> CaseResult {
-    if (!*worker) *worker = std::make_unique<GradeWorker>(setup.renderer);
+    if (!*worker) *worker = std::make_unique<GradeWorker>(setup);
     return (*worker)->run(specs[k]);
   };
   SkeletonFn skeleton = [&](size_t k) {

@@ -25,6 +25,7 @@ struct GradeOptions {
   bool quiet = false;
   int progress = -1;           // -1 auto (a terminal), 0 plain lines, 1 bar
   RendererConfig renderer;
+  bool sandbox = true;         // workers drop file, network and process rights (docs/SECURITY.md)
 };
 
 // RLIMIT_AS per worker. It counts virtual memory: a forked worker inherits the

@@ -102,17 +102,29 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
     for (const CaseSpec& s : specs) largest = std::max(largest, static_cast<long>(s.width) * s.height);
     setup.renderer.threads = llvmpipe_threads(options.pool.jobs, largest);
   }
+  // What the jobs may touch once sandboxed: the cases' inputs, --out, the folders
+  // bless writes goldens into, render's output, and the caches.
+  setup.sandbox = worker_sandbox_base(options.sandbox);
+  for (const CaseSpec& s : specs) allow_case_inputs(s, setup.sandbox);
+  auto writes = [&](const std::string& dir) {
+    if (!dir.empty()) setup.sandbox.write_paths.push_back(dir);
+  };
+  writes(options.run.out_dir);
+  writes(options.run.cache_dir);
+  if (!options.run.render_output.empty()) writes(fs::absolute(options.run.render_output).parent_path().string());
+  if (options.run.mode == RunMode::bless)
+    for (const std::string& g : out.goldens) writes(fs::absolute(g).parent_path().string());
   PoolOptions pool = options.pool;
   pool.worker_setup = worker_setup_hook(setup);
   const std::vector<std::string> stems = output_stems(specs);
   // Each worker builds its renderer on its first job, after the fork: GL drivers
   // start threads, and threads do not survive fork.
   struct WorkerState {
-    explicit WorkerState(const RendererConfig& c) : renderer(c) {}
+    explicit WorkerState(const WorkerSetup& s) : renderer(s) {}
     WorkerRenderer renderer;
     std::unique_ptr<CaseRunner> runner;
   };
-  auto state = std::make_shared<WorkerState>(setup.renderer);
+  auto state = std::make_shared<WorkerState>(setup);
   JobFn job = [&, state](size_t i) -> CaseResult {
     if (!state->runner) {
       std::string why;

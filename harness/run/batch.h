@@ -19,6 +19,7 @@ struct BatchOptions {
   RunOptions run;
   PoolOptions pool;
   WorkerSetup setup;  // renderer and limits of the workers
+  bool sandbox = true;  // workers drop file, network and process rights after their renderer exists
   // Lint each distinct shader pair once (in the parent, before the workers start)
   // and add its rule findings to every case that draws it.
   bool lint = false;

@@ -6,8 +6,39 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+
+#include "run/golden_digests.h"
 
 namespace sc {
+
+SandboxPolicy worker_sandbox_base(bool enabled) {
+  SandboxPolicy p;
+  p.enabled = enabled;
+  for (const std::string& d : {mesa_shader_cache_dir(), GoldenDigests::default_dir()})
+    if (!d.empty()) p.write_paths.push_back(d);
+  return p;
+}
+
+void allow_case_inputs(const CaseSpec& spec, SandboxPolicy& policy) {
+  auto folder = [](const std::string& f) {
+    std::string d = std::filesystem::path(f).parent_path().string();
+    return d.empty() ? std::string(".") : d;
+  };
+  auto add = [&](const std::string& path) {
+    if (path.empty()) return;
+    std::string d = folder(path);
+    if (std::find(policy.read_paths.begin(), policy.read_paths.end(), d) == policy.read_paths.end())
+      policy.read_paths.push_back(d);
+  };
+  add(spec.file);
+  for (const ObjectSpec& o : spec.objects) {
+    add(o.shaders.vertex);
+    add(o.shaders.fragment);
+  }
+  add(spec.golden);
+  for (const AlternateGolden& a : spec.alternates) add(a.path);
+}
 
 void apply_worker_setup(const WorkerSetup& setup) {
   if (setup.no_core_files) {
@@ -22,6 +53,7 @@ void apply_worker_setup(const WorkerSetup& setup) {
     // for a worker that draws on one thread.
     ::mallopt(M_ARENA_MAX, 2);
   }
+  if (setup.sandbox_at_start) apply_sandbox(setup.sandbox);
 }
 
 std::function<void()> worker_setup_hook(const WorkerSetup& setup) {
@@ -39,6 +71,10 @@ Renderer* WorkerRenderer::get(std::string& error) {
   if (!renderer_ && error_.empty()) {
     renderer_ = make_renderer(config_, error_);
     if (!renderer_ && error_.empty()) error_ = "no renderer could be made";
+    if (renderer_ && !sandboxed_) {
+      apply_sandbox(sandbox_);
+      sandboxed_ = true;  // once per process: a later renderer (grade recycles) is made inside it
+    }
   }
   if (!renderer_) error = error_;
   return renderer_.get();

@@ -9,7 +9,9 @@
 #include <memory>
 #include <string>
 
+#include "cases/case_spec.h"
 #include "render/renderer.h"
+#include "run/sandbox.h"
 
 namespace sc {
 
@@ -23,7 +25,17 @@ struct WorkerSetup {
   RendererConfig renderer;
   long memory_limit_mb = 0;  // RLIMIT_AS; 0 = none
   bool no_core_files = true; // a driver crash must not leave a core of a ~1 GB worker behind
+  // Applied once the worker's renderer exists (WorkerRenderer::get), or at once
+  // for workers that never draw (sandbox_at_start).
+  SandboxPolicy sandbox;
+  bool sandbox_at_start = false;
 };
+
+// A sandbox policy with the caches every worker writes (Mesa's shader cache,
+// shadercheck's golden digests) and nothing else.
+SandboxPolicy worker_sandbox_base(bool enabled);
+// Adds what a case's jobs read: its file's folder, its shaders' and goldens' folders.
+void allow_case_inputs(const CaseSpec& spec, SandboxPolicy& policy);
 
 // Applies the limits and environment of `setup` to this process (a fresh worker).
 void apply_worker_setup(const WorkerSetup& setup);
@@ -38,10 +50,12 @@ std::function<void()> worker_setup_hook(const WorkerSetup& setup);
 // -1 (leave it to Mesa) when the user set LP_NUM_THREADS.
 int llvmpipe_threads(int jobs, long largest_frame_pixels);
 
-// One worker's renderer, made on first use and kept for the worker's life.
+// One worker's renderer, made on first use and kept for the worker's life. The
+// setup's sandbox is applied right after the first renderer is made: the driver
+// has loaded what it needs by then.
 class WorkerRenderer {
  public:
-  explicit WorkerRenderer(RendererConfig config) : config_(std::move(config)) {}
+  explicit WorkerRenderer(const WorkerSetup& setup) : config_(setup.renderer), sandbox_(setup.sandbox) {}
   // Null with `error` when no renderer can be made (the error is remembered:
   // later calls do not retry).
   Renderer* get(std::string& error);
@@ -50,6 +64,8 @@ class WorkerRenderer {
 
  private:
   RendererConfig config_;
+  SandboxPolicy sandbox_;
+  bool sandboxed_ = false;
   std::unique_ptr<Renderer> renderer_;
   std::string error_;
 };
