@@ -34,7 +34,20 @@ foreach(_d IN LISTS _oiio_inc)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
 
+option(SC_FUZZ "build the libFuzzer targets (needs clang; scripts/fuzz)" OFF)
+if(SC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SC_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ (Debian: clang libclang-rt-dev)")
+  endif()
+  # Every library the targets link gets coverage and the sanitizers too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(harness)
+if(SC_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

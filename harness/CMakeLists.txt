@@ -62,18 +62,24 @@ add_library(sc_report STATIC
   report/console.cpp)
 target_link_libraries(sc_report PUBLIC sc_core sc_result nlohmann_json::nlohmann_json)
 
+# The worker pool, its message codec and interrupts: no renderer, no images, so
+# the lint-only front end can isolate its work in workers too.
+add_library(sc_pool STATIC
+  run/worker_pool.cpp
+  run/interrupt.cpp
+  run/result_codec.cpp)
+target_link_libraries(sc_pool PUBLIC sc_core sc_result)
+
 add_library(sc_run STATIC
   run/draw_case.cpp
   run/case_runner.cpp
   run/golden_digests.cpp
   run/golden_match.cpp
-  run/worker_pool.cpp
   run/worker_setup.cpp
   run/sandbox.cpp
-  run/interrupt.cpp
-  run/result_codec.cpp
   run/batch.cpp)
-target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint PRIVATE PkgConfig::SECCOMP)
+target_link_libraries(sc_run PUBLIC sc_core sc_result sc_pool sc_cases sc_render sc_image sc_report sc_lint
+                             PRIVATE PkgConfig::SECCOMP)
 
 add_executable(shadercheck
   cli/main.cpp

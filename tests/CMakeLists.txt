@@ -17,3 +17,9 @@ foreach(t shipped_cases_pass order_independence broken_shaders hang_timeout case
   add_test(NAME e2e.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}.sh)
   set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 300)
 endforeach()
+
+# A short libFuzzer run over every parser of untrusted input, under ASan and UBSan
+# (scripts/fuzz builds build-fuzz/ with clang). Inputs that once crashed are seeds
+# in tests/fuzz/corpus/, so this is also their regression test.
+add_test(NAME fuzz.short COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --short)
+set_tests_properties(fuzz.short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400 LABELS fuzz RUN_SERIAL TRUE)
