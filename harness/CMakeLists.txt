@@ -15,7 +15,8 @@ add_library(sc_core STATIC
   core/text_util.cpp
   core/tolerance.cpp
   core/mesa_log.cpp
-  core/digest.cpp)
+  core/digest.cpp
+  core/glsl_lexer.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC

@@ -24,3 +24,6 @@ target_link_libraries(unit_report_test PRIVATE sc_report sc_core nlohmann_json::
 
 sc_unit_test(unit_mesa_log_test mesa_log_test.cpp)
 target_link_libraries(unit_mesa_log_test PRIVATE sc_render sc_core GTest::gtest_main)
+
+sc_unit_test(unit_glsl_lexer_test glsl_lexer_test.cpp)
+target_link_libraries(unit_glsl_lexer_test PRIVATE sc_core GTest::gtest_main)
