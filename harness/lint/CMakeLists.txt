@@ -1,6 +1,17 @@
 # sc_lint: the glslang-based linter (the only user of glslang). GL-free: --mesa loads
 # libOSMesa at run time with dlopen, so nothing here links GL or image libraries.
 add_library(sc_lint STATIC
+  frontend/types.cpp
+  frontend/ast.cpp
+  frontend/ast_dump.cpp
+  frontend/preprocessor.cpp
+  frontend/builtins.cpp
+  frontend/constant_folding.cpp
+  frontend/parser.cpp
+  frontend/parse_declarations.cpp
+  frontend/parse_statements.cpp
+  frontend/parse_expressions.cpp
+  frontend/expression_types.cpp
   lint.cpp
   stage.cpp
   source.cpp
