@@ -1,5 +1,7 @@
-# sc_lint: the glslang-based linter (the only user of glslang). GL-free: --mesa loads
-# libOSMesa at run time with dlopen, so nothing here links GL or image libraries.
+# sc_lint: the linter. Its rules read its own GLSL front end (frontend/: preprocessor,
+# parser, types, constant folding); glslang (the only user of it, through its public
+# API) gives compile and link errors and reflection. GL-free: --mesa loads libOSMesa
+# at run time with dlopen, so nothing here links GL or image libraries.
 add_library(sc_lint STATIC
   frontend/types.cpp
   frontend/ast.cpp
@@ -13,6 +15,7 @@ add_library(sc_lint STATIC
   frontend/parse_expressions.cpp
   frontend/expression_types.cpp
   lint.cpp
+  finding_list.cpp
   stage.cpp
   source.cpp
   compiler.cpp

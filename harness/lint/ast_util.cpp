@@ -1,77 +1,133 @@
 #include "lint/ast_util.h"
 
-namespace sc::lint {
+#include "lint/frontend/builtins.h"
 
-using namespace glslang;
+namespace sc::lint {
 
 namespace {
 
-void walk_rec(TIntermNode* n, const Visitor& visit, std::vector<TIntermNode*>& parents) {
-  if (!n) return;
-  if (!visit(n, parents)) return;
-  parents.push_back(n);
-  if (auto* a = n->getAsAggregate()) {
-    for (TIntermNode* c : a->getSequence()) walk_rec(c, visit, parents);
-  } else if (auto* b = n->getAsBinaryNode()) {
-    walk_rec(b->getLeft(), visit, parents);
-    walk_rec(b->getRight(), visit, parents);
-  } else if (auto* u = n->getAsUnaryNode()) {
-    walk_rec(u->getOperand(), visit, parents);
-  } else if (auto* s = n->getAsSelectionNode()) {
-    walk_rec(s->getCondition(), visit, parents);
-    walk_rec(s->getTrueBlock(), visit, parents);
-    walk_rec(s->getFalseBlock(), visit, parents);
-  } else if (auto* l = n->getAsLoopNode()) {
-    walk_rec(l->getTest(), visit, parents);
-    walk_rec(l->getBody(), visit, parents);
-    walk_rec(l->getTerminal(), visit, parents);
-  } else if (auto* br = n->getAsBranchNode()) {
-    walk_rec(br->getExpression(), visit, parents);
-  } else if (auto* sw = n->getAsSwitchNode()) {
-    walk_rec(sw->getCondition(), visit, parents);
-    walk_rec(sw->getBody(), visit, parents);
-  }
+void walk_rec(const Expr* e, const ExprVisitor& visit, std::vector<const Expr*>& parents) {
+  if (!e) return;
+  if (!visit(*e, parents)) return;
+  parents.push_back(e);
+  for (const Expr* a : e->args) walk_rec(a, visit, parents);
   parents.pop_back();
+}
+
+void stmt_children(const Stmt& s, std::vector<const Stmt*>& out) {
+  if (s.init) out.push_back(s.init);
+  if (s.body) out.push_back(s.body);
+  if (s.else_) out.push_back(s.else_);
+  for (const Stmt* c : s.stmts) out.push_back(c);
 }
 
 }  // namespace
 
-void walk(TIntermNode* root, const Visitor& visit) {
-  std::vector<TIntermNode*> parents;
+void walk_exprs(const Expr* root, const ExprVisitor& visit) {
+  std::vector<const Expr*> parents;
   walk_rec(root, visit, parents);
 }
 
-std::vector<TIntermAggregate*> function_definitions(TIntermNode* root) {
-  std::vector<TIntermAggregate*> out;
-  auto* seq = root ? root->getAsAggregate() : nullptr;
-  if (!seq) return out;
-  for (TIntermNode* c : seq->getSequence())
-    if (auto* a = c->getAsAggregate())
-      if (a->getOp() == EOpFunction) out.push_back(a);
+std::vector<const Expr*> own_exprs(const Stmt& s) {
+  std::vector<const Expr*> out;
+  for (const VarInit& v : s.vars)
+    if (v.init) out.push_back(v.init);
+  // A while/for condition that declares a variable is s.init's initializer, which is s.expr too.
+  if (s.expr && !(s.init && s.init->kind == StmtKind::declaration && s.kind == StmtKind::while_)) out.push_back(s.expr);
+  if (s.step) out.push_back(s.step);
   return out;
 }
 
-TIntermNode* function_body(TIntermAggregate* fn) {
-  auto& seq = fn->getSequence();
-  return seq.size() >= 2 ? seq[1] : nullptr;
+void walk_stmts(const Stmt* root, const StmtVisitor& visit) {
+  if (!root || !visit(*root)) return;
+  std::vector<const Stmt*> children;
+  stmt_children(*root, children);
+  for (const Stmt* c : children) walk_stmts(c, visit);
 }
 
-std::string function_name(const TIntermAggregate* fn) {
-  std::string n = fn->getName().c_str();
-  return n.substr(0, n.find('('));
+void walk_stmts(const TranslationUnit& unit, const StmtVisitor& visit) {
+  for (const FunctionDecl* f : unit.functions)
+    if (f->body) walk_stmts(f->body, visit);
 }
 
-TIntermSymbol* base_symbol(TIntermNode* node) {
-  while (node) {
-    if (auto* s = node->getAsSymbolNode()) return s;
-    auto* b = node->getAsBinaryNode();
-    if (!b) return nullptr;
-    switch (b->getOp()) {
-      case EOpIndexDirect:
-      case EOpIndexIndirect:
-      case EOpIndexDirectStruct:
-      case EOpVectorSwizzle:
-        node = b->getLeft();
+void walk_exprs(const Stmt* root, const ExprVisitor& visit) {
+  walk_stmts(root, [&](const Stmt& s) {
+    for (const Expr* e : own_exprs(s)) walk_exprs(e, visit);
+    return true;
+  });
+}
+
+void walk_exprs(const TranslationUnit& unit, const ExprVisitor& visit) {
+  for (const GlobalDecl& d : unit.decls) {
+    if (d.vars) walk_exprs(d.vars, visit);
+    if (d.function && d.function->body) walk_exprs(d.function->body, visit);
+  }
+}
+
+std::vector<const FunctionDecl*> function_definitions(const TranslationUnit& unit) {
+  std::vector<const FunctionDecl*> out;
+  for (const FunctionDecl* f : unit.functions)
+    if (f->body) out.push_back(f);
+  return out;
+}
+
+std::vector<const FunctionDecl*> call_targets(const TranslationUnit& unit, const Expr& call) {
+  std::vector<const FunctionDecl*> out;
+  if (call.kind != ExprKind::call || call.call != CallKind::user) return out;
+  if (call.callee) {
+    if (call.callee->definition) out.push_back(call.callee->definition);
+    return out;
+  }
+  for (const FunctionDecl* f : unit.functions)
+    if (f->body && f->name == call.text && f->params.size() == call.args.size()) out.push_back(f);
+  return out;
+}
+
+std::vector<const FunctionDecl*> reachable_functions(const TranslationUnit& unit) {
+  std::vector<const FunctionDecl*> out, todo;
+  std::set<const FunctionDecl*> seen;
+  for (const FunctionDecl* f : unit.functions)
+    if (f->body && f->name == "main" && seen.insert(f).second) todo.push_back(f);
+  while (!todo.empty()) {
+    const FunctionDecl* f = todo.back();
+    todo.pop_back();
+    out.push_back(f);
+    walk_exprs(f->body, [&](const Expr& e, const std::vector<const Expr*>&) {
+      for (const FunctionDecl* g : call_targets(unit, e))
+        if (seen.insert(g).second) todo.push_back(g);
+      return true;
+    });
+  }
+  return out;
+}
+
+std::vector<bool> written_arguments(const TranslationUnit& unit, const Expr& call) {
+  std::vector<bool> out(call.args.size(), false);
+  if (call.kind != ExprKind::call) return out;
+  if (call.call == CallKind::builtin) {
+    for (size_t i = 0; i < out.size(); ++i) out[i] = builtin_writes_argument(call.text, i);
+    return out;
+  }
+  // Any overload the call may run: a parameter written by one of them counts.
+  std::vector<const FunctionDecl*> targets = call_targets(unit, call);
+  if (call.callee && targets.empty()) targets.push_back(call.callee);  // a prototype without a definition
+  for (const FunctionDecl* f : targets)
+    for (size_t i = 0; i < out.size() && i < f->params.size(); ++i) {
+      Storage s = f->params[i]->qualifiers.storage;
+      if (s == Storage::out || s == Storage::inout) out[i] = true;
+    }
+  return out;
+}
+
+const Expr* base_name(const Expr* e) {
+  while (e) {
+    switch (e->kind) {
+      case ExprKind::name:
+        return e;
+      case ExprKind::index:
+      case ExprKind::member:
+      case ExprKind::swizzle:
+        e = e->args.empty() ? nullptr : e->args[0];
         break;
       default:
         return nullptr;
@@ -80,136 +136,60 @@ TIntermSymbol* base_symbol(TIntermNode* node) {
   return nullptr;
 }
 
-std::string symbol_name(const TIntermSymbol* s) { return s ? s->getName().c_str() : ""; }
-
-bool is_assignment(TOperator op) {
-  switch (op) {
-    case EOpAssign: case EOpAddAssign: case EOpSubAssign: case EOpMulAssign: case EOpVectorTimesMatrixAssign:
-    case EOpVectorTimesScalarAssign: case EOpMatrixTimesScalarAssign: case EOpMatrixTimesMatrixAssign:
-    case EOpDivAssign: case EOpModAssign: case EOpAndAssign: case EOpInclusiveOrAssign:
-    case EOpExclusiveOrAssign: case EOpLeftShiftAssign: case EOpRightShiftAssign:
-      return true;
-    default:
-      return false;
-  }
+const Symbol* base_symbol(const Expr* e) {
+  const Expr* n = base_name(e);
+  return n ? n->symbol : nullptr;
 }
 
-bool is_constant_node(TIntermNode* node) { return node && node->getAsConstantUnion() != nullptr; }
+bool is_assignment(Op op) { return op >= Op::assign && op <= Op::or_assign; }
 
-bool constant_value(TIntermNode* node, double& out) {
-  auto* c = node ? node->getAsConstantUnion() : nullptr;
-  if (!c || c->getConstArray().size() < 1) return false;
-  const TConstUnion& u = c->getConstArray()[0];
-  switch (u.getType()) {
-    case EbtFloat: case EbtDouble: out = u.getDConst(); return true;
-    case EbtInt: out = u.getIConst(); return true;
-    case EbtUint: out = u.getUConst(); return true;
-    case EbtBool: out = u.getBConst() ? 1 : 0; return true;
-    default: return false;
-  }
+bool is_increment(Op op) { return op == Op::pre_inc || op == Op::pre_dec || op == Op::post_inc || op == Op::post_dec; }
+
+bool is_builtin_call(const Expr& e, const char* name) {
+  return e.kind == ExprKind::call && e.call == CallKind::builtin && e.text == name;
 }
 
-std::vector<TIntermSymbol*> linker_objects(TIntermNode* root) {
-  std::vector<TIntermSymbol*> out;
-  auto* seq = root ? root->getAsAggregate() : nullptr;
-  if (!seq) return out;
-  for (TIntermNode* c : seq->getSequence())
-    if (auto* a = c->getAsAggregate())
-      if (a->getOp() == EOpLinkerObjects)
-        for (TIntermNode* o : a->getSequence())
-          if (auto* s = o->getAsSymbolNode()) out.push_back(s);
-  return out;
+bool constant_value(const Expr* e, double& out) {
+  if (!e || !e->value || e->value->v.empty()) return false;
+  out = e->value->v[0];
+  return true;
 }
 
-const TIntermSymbol* find_linker_object(TIntermNode* root, const std::string& name) {
-  for (TIntermSymbol* s : linker_objects(root))
-    if (symbol_name(s) == name) return s;
-  return nullptr;
-}
-
-bool any_node(TIntermNode* node, const std::function<bool(TIntermNode*)>& pred) {
-  bool found = false;
-  walk(node, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-    if (found) return false;
-    if (pred(n)) { found = true; return false; }
-    return true;
-  });
-  return found;
-}
-
-std::vector<TIntermAggregate*> reachable_functions(TIntermNode* root) {
-  std::map<std::string, TIntermAggregate*> by_name;
-  for (TIntermAggregate* fn : function_definitions(root)) by_name[fn->getName().c_str()] = fn;
-  std::vector<TIntermAggregate*> out;
-  std::set<std::string> seen{"main("};
-  std::vector<std::string> todo{"main("};
-  while (!todo.empty()) {
-    std::string name = todo.back();
-    todo.pop_back();
-    auto it = by_name.find(name);
-    if (it == by_name.end()) continue;
-    out.push_back(it->second);
-    walk(function_body(it->second), [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      if (auto* a = n->getAsAggregate())
-        if (a->getOp() == EOpFunctionCall && seen.insert(a->getName().c_str()).second)
-          todo.push_back(a->getName().c_str());
-      return true;
-    });
-  }
-  return out;
-}
-
-std::map<std::string, std::vector<bool>> out_parameters(TIntermNode* root) {
-  std::map<std::string, std::vector<bool>> out_params;
-  for (TIntermAggregate* fn : function_definitions(root)) {
-    std::vector<bool> outs;
-    auto& seq = fn->getSequence();
-    if (!seq.empty())
-      if (auto* params = seq[0]->getAsAggregate())
-        for (TIntermNode* p : params->getSequence()) {
-          auto* t = p->getAsTyped();
-          TStorageQualifier q = t ? t->getQualifier().storage : EvqTemporary;
-          outs.push_back(q == EvqOut || q == EvqInOut);
-        }
-    out_params[fn->getName().c_str()] = outs;
-  }
-  return out_params;
-}
-
-GlobalUse global_use(TIntermNode* root) {
+GlobalUse global_use(const TranslationUnit& unit) {
   GlobalUse use;
-  // Which parameters of each user function are out/inout, to treat call arguments as writes.
-  std::map<std::string, std::vector<bool>> out_params = out_parameters(root);
-  for (TIntermAggregate* fn : reachable_functions(root)) {
-    std::set<TIntermSymbol*> lvalues;
-    walk(function_body(fn), [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      if (auto* b = n->getAsBinaryNode()) {
-        if (is_assignment(b->getOp()))
-          if (TIntermSymbol* s = base_symbol(b->getLeft())) {
-            use.written.insert(symbol_name(s));
-            // `x += 1` reads x as well; a plain `x = ...` or `x.y = ...` does not.
-            if (b->getOp() == EOpAssign) lvalues.insert(s);
-          }
-      } else if (auto* u = n->getAsUnaryNode()) {
-        TOperator op = u->getOp();
-        if (op == EOpPostIncrement || op == EOpPostDecrement || op == EOpPreIncrement || op == EOpPreDecrement)
-          if (TIntermSymbol* s = base_symbol(u->getOperand())) use.written.insert(symbol_name(s));
-      } else if (auto* a = n->getAsAggregate()) {
-        if (a->getOp() == EOpFunctionCall) {
-          auto it = out_params.find(a->getName().c_str());
-          auto& args = a->getSequence();
-          for (size_t i = 0; it != out_params.end() && i < args.size() && i < it->second.size(); ++i)
-            if (it->second[i])
-              if (TIntermSymbol* s = base_symbol(args[i])) {
-                use.written.insert(symbol_name(s));
-                lvalues.insert(s);
-              }
+  // The global a reference stands for: a member of an anonymous block stands for its block.
+  auto global_of = [](const Symbol* s) -> const Symbol* {
+    if (!s) return nullptr;
+    if (s->kind == SymbolKind::block_member) return s->block;
+    return s->kind == SymbolKind::global ? s : nullptr;
+  };
+  auto add = [&](std::set<const Symbol*>& set, std::set<std::string>& names, const Symbol* s) {
+    if (const Symbol* g = global_of(s)) {
+      set.insert(g);
+      names.insert(g->name);
+    }
+  };
+  for (const FunctionDecl* f : reachable_functions(unit)) {
+    std::set<const Expr*> targets;  // names that are only written: `x = ...`, `x.y = ...`, out arguments
+    walk_exprs(f->body, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (e.kind == ExprKind::assign && !e.args.empty()) {
+        if (const Expr* n = base_name(e.args[0])) {
+          add(use.written, use.written_names, n->symbol);
+          // `x += 1` reads x as well; a plain `x = ...` or `x.y = ...` does not.
+          if (e.op == Op::assign) targets.insert(n);
         }
-      } else if (auto* s = n->getAsSymbolNode()) {
-        if (!lvalues.count(s)) {
-          std::string name = symbol_name(s);
-          if (use.read.insert(name).second) use.first_read[name] = s->getLoc();
-        }
+      } else if ((e.kind == ExprKind::unary || e.kind == ExprKind::postfix) && is_increment(e.op)) {
+        if (const Expr* n = base_name(e.args.empty() ? nullptr : e.args[0])) add(use.written, use.written_names, n->symbol);
+      } else if (e.kind == ExprKind::call) {
+        std::vector<bool> writes = written_arguments(unit, e);
+        for (size_t i = 0; i < writes.size(); ++i)
+          if (writes[i])
+            if (const Expr* n = base_name(e.args[i])) {
+              add(use.written, use.written_names, n->symbol);
+              targets.insert(n);
+            }
+      } else if (e.kind == ExprKind::name && !targets.count(&e)) {
+        add(use.read, use.read_names, e.symbol);
       }
       return true;
     });
@@ -217,16 +197,52 @@ GlobalUse global_use(TIntermNode* root) {
   return use;
 }
 
-std::map<long long, std::vector<TIntermTyped*>> local_definitions(TIntermNode* root) {
-  std::map<long long, std::vector<TIntermTyped*>> defs;
-  walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-    if (auto* b = n->getAsBinaryNode())
-      if (b->getOp() == EOpAssign)
-        if (auto* s = b->getLeft()->getAsSymbolNode())
-          if (s->getQualifier().storage == EvqTemporary) defs[s->getId()].push_back(b->getRight());
+std::map<int, std::vector<const Expr*>> local_definitions(const TranslationUnit& unit) {
+  std::map<int, std::vector<const Expr*>> defs;
+  walk_stmts(unit, [&](const Stmt& s) {
+    for (const VarInit& v : s.vars)
+      if (v.init && v.symbol->kind == SymbolKind::local) defs[v.symbol->id].push_back(v.init);
+    for (const Expr* root : own_exprs(s))
+      walk_exprs(root, [&](const Expr& e, const std::vector<const Expr*>&) {
+        if (e.kind == ExprKind::assign && e.op == Op::assign && e.args[0]->kind == ExprKind::name &&
+            e.args[0]->symbol && e.args[0]->symbol->kind == SymbolKind::local)
+          defs[e.args[0]->symbol->id].push_back(e.args[1]);
+        return true;
+      });
     return true;
   });
   return defs;
+}
+
+const Symbol* find_global(const TranslationUnit& unit, const std::string& name, std::initializer_list<Storage> storages) {
+  for (const Symbol* s : unit.globals) {
+    if (s->name != name || s->is_block()) continue;
+    for (Storage st : storages)
+      if (s->qualifiers.storage == st) return s;
+  }
+  return nullptr;
+}
+
+const Symbol* find_block(const TranslationUnit& unit, const std::string& block, std::initializer_list<Storage> storages) {
+  for (const Symbol* s : unit.globals) {
+    if (!s->is_block() || s->type.name != block) continue;
+    for (Storage st : storages)
+      if (s->qualifiers.storage == st) return s;
+  }
+  return nullptr;
+}
+
+bool any_expr(const Expr* e, const std::function<bool(const Expr&)>& pred) {
+  bool found = false;
+  walk_exprs(e, [&](const Expr& x, const std::vector<const Expr*>&) {
+    if (found) return false;
+    if (pred(x)) {
+      found = true;
+      return false;
+    }
+    return true;
+  });
+  return found;
 }
 
 }  // namespace sc::lint

@@ -1,4 +1,7 @@
-// Small helpers over glslang's AST shared by the rules.
+// What the rules ask of a stage's syntax tree (lint/frontend/ast.h): walks, the
+// functions main() reaches, how global variables are read and written, the values
+// assigned to locals. All of it works on trees the front end built, whose depth is
+// bounded, so the recursive walks here cannot exhaust the stack.
 #pragma once
 #include <functional>
 #include <map>
@@ -6,56 +9,69 @@
 #include <string>
 #include <vector>
 
-#include <glslang/MachineIndependent/localintermediate.h>
+#include "lint/frontend/ast.h"
 
 namespace sc::lint {
 
+// Pre-order walk over every expression, with the chain of enclosing expressions
+// (nearest last; it restarts at each statement). Return false to skip the children.
+using ExprVisitor = std::function<bool(const Expr& e, const std::vector<const Expr*>& parents)>;
+void walk_exprs(const Expr* root, const ExprVisitor& visit);
+void walk_exprs(const Stmt* root, const ExprVisitor& visit);            // the statements' expressions
+void walk_exprs(const TranslationUnit& unit, const ExprVisitor& visit); // global initializers and every body
 
-using glslang::TIntermTyped;
+// Pre-order walk over statements. Return false to skip the children.
+using StmtVisitor = std::function<bool(const Stmt& s)>;
+void walk_stmts(const Stmt* root, const StmtVisitor& visit);
+void walk_stmts(const TranslationUnit& unit, const StmtVisitor& visit);  // every function body
 
-// Pre-order walk over every node, with the chain of ancestors (nearest last).
-// The callback returns false to skip a node's children.
-using Visitor = std::function<bool(TIntermNode* node, const std::vector<TIntermNode*>& parents)>;
-void walk(TIntermNode* root, const Visitor& visit);
+// The expressions directly inside statement `s` (condition, loop step, declarations'
+// initializers...), in evaluation order, not those of nested statements.
+std::vector<const Expr*> own_exprs(const Stmt& s);
 
-// The function definitions at the root (EOpFunction aggregates), e.g. "main(".
-std::vector<glslang::TIntermAggregate*> function_definitions(TIntermNode* root);
-// The body of each definition (skipping the parameter list).
-TIntermNode* function_body(glslang::TIntermAggregate* fn);
-std::string function_name(const glslang::TIntermAggregate* fn);  // "main" (without the "(...")
+std::vector<const FunctionDecl*> function_definitions(const TranslationUnit& unit);
+// The definitions main() can reach through calls (main first). GL drops the rest, and so do
+// the use analyses below: a uniform read only by a function nobody calls is unused.
+std::vector<const FunctionDecl*> reachable_functions(const TranslationUnit& unit);
+// The definitions a user call may run: its overload, or every same-named one of that arity
+// when the call could not be resolved to one.
+std::vector<const FunctionDecl*> call_targets(const TranslationUnit& unit, const Expr& call);
+
+// Per argument of a call: true where the callee writes it (out/inout parameters of a user
+// function, modf's second argument ...), so the argument counts as a write, not a read.
+std::vector<bool> written_arguments(const TranslationUnit& unit, const Expr& call);
 
 // The variable an l-value expression is rooted at: a.b[2].xy -> a. Null otherwise.
-glslang::TIntermSymbol* base_symbol(TIntermNode* node);
-std::string symbol_name(const glslang::TIntermSymbol* s);
+const Symbol* base_symbol(const Expr* e);
+const Expr* base_name(const Expr* e);  // the name expression itself
 
-bool is_assignment(glslang::TOperator op);      // =, +=, -=, ...
-bool is_constant_node(TIntermNode* node);       // a folded constant
-// The value of a scalar constant (first component), false if not a constant.
-bool constant_value(TIntermNode* node, double& out);
+bool is_assignment(Op op);          // =, +=, -=, ...
+bool is_increment(Op op);           // ++ and --, prefix or postfix
+bool is_builtin_call(const Expr& e, const char* name);
+// The first component of a folded constant, false when `e` is not constant.
+bool constant_value(const Expr* e, double& out);
 
-// The definitions main() can reach through calls (main first). GL drops the rest, and
-// so do the use analyses below: a uniform read only by a function nobody calls is unused.
-std::vector<glslang::TIntermAggregate*> reachable_functions(TIntermNode* root);
-// Per user function (by mangled name): which parameters are out/inout, so a call's
-// arguments in those places count as writes.
-std::map<std::string, std::vector<bool>> out_parameters(TIntermNode* root);
-
-// How global variables are used by the function bodies of one stage: names that are
-// written (assigned, or passed as out/inout to a user function) and read.
+// How global variables (and interface blocks) are used by the functions main()
+// reaches: read (any reference that is not only an assignment's target) and
+// written. A member of an anonymous block counts as its block.
 struct GlobalUse {
-  std::set<std::string> written, read;
-  std::map<std::string, glslang::TSourceLoc> first_read;
+  std::set<const Symbol*> read, written;
+  std::set<std::string> read_names, written_names;
+  bool reads(const std::string& name) const { return read_names.count(name) > 0; }
+  bool writes(const std::string& name) const { return written_names.count(name) > 0; }
 };
-GlobalUse global_use(TIntermNode* root);
+GlobalUse global_use(const TranslationUnit& unit);
 
-// Every expression assigned to each local variable (by symbol id), in source order.
-std::map<long long, std::vector<TIntermTyped*>> local_definitions(TIntermNode* root);
+// Every expression assigned to each local variable (by symbol id) with `=` or an
+// initializer, in source order.
+std::map<int, std::vector<const Expr*>> local_definitions(const TranslationUnit& unit);
 
-// The global variables the stage declares (the EOpLinkerObjects list, unused ones included).
-std::vector<glslang::TIntermSymbol*> linker_objects(TIntermNode* root);
-const glslang::TIntermSymbol* find_linker_object(TIntermNode* root, const std::string& name);
+// The file-scope variable named `name` with one of `storages`, or null.
+const Symbol* find_global(const TranslationUnit& unit, const std::string& name, std::initializer_list<Storage> storages);
+// The interface block named `block` (its type name) with one of `storages`, or null.
+const Symbol* find_block(const TranslationUnit& unit, const std::string& block, std::initializer_list<Storage> storages);
 
-// True when `node` or anything below it satisfies `pred`.
-bool any_node(TIntermNode* node, const std::function<bool(TIntermNode*)>& pred);
+// True when `e` or anything below it satisfies `pred`.
+bool any_expr(const Expr* e, const std::function<bool(const Expr&)>& pred);
 
 }  // namespace sc::lint

@@ -1,13 +1,15 @@
 #include "lint/compiler.h"
 
-#include <glslang/MachineIndependent/localintermediate.h>
 #include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/build_info.h>
 
 #include <cctype>
-
-#include "core/text_util.h"
 #include <mutex>
 #include <sstream>
+
+#include "core/text_util.h"
+#include "lint/ast_util.h"
 
 namespace sc::lint {
 
@@ -19,9 +21,14 @@ const char* const kLogName = "shader";
 
 EShLanguage to_glslang(Stage s) { return s == Stage::vertex ? EShLangVertex : EShLangFragment; }
 
-// Column of the first whole-word occurrence of `word` on expanded line `line`, or 0.
-int column_of(const std::string& text, int line, const std::string& word) {
+// The column of `word` on expanded line `line` (glslang 12 gives none): the first token
+// with that text, else the first whole-word occurrence in the text ('#version' is two
+// tokens); 0 when it is not on the line.
+int column_of(const StageUnit& unit, int line, const std::string& word) {
   if (word.empty()) return 0;
+  for (const glsl::Token& t : unit.scan.lexed.tokens)
+    if (t.line == line && t.text == word) return t.column;
+  const std::string& text = unit.source.text;
   size_t start = 0;
   for (int l = 1; l < line; ++l) {
     start = text.find('\n', start);
@@ -64,6 +71,13 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
     size_t colon = rest.find(':');
     if (colon == std::string::npos) continue;
     int expanded_line = std::atoi(rest.substr(0, colon).c_str());
+    // glslang 15 and later: "line:col:".
+    int glslang_column = 0;
+    size_t digits = rest.find_first_not_of("0123456789", colon + 1);
+    if (digits != std::string::npos && digits > colon + 1 && rest[digits] == ':') {
+      glslang_column = std::atoi(rest.substr(colon + 1, digits - colon - 1).c_str());
+      colon = digits;
+    }
     std::string msg = rest.substr(colon + 1);
     while (!msg.empty() && msg.front() == ' ') msg.erase(0, 1);
     // "'token' : message" -> "'token': message", and the token gives the column.
@@ -82,25 +96,37 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
       if (!(c == ' ' && !tidy.empty() && tidy.back() == ' ')) tidy += c;
     msg = trim(tidy);
     Origin o = unit.source.origin(expanded_line);
-    int col = column_of(unit.source.text, expanded_line, token);
+    int col = glslang_column > 0 ? glslang_column : column_of(unit, expanded_line, token);
     out.push_back(Diagnostic{unit.source.files[o.file], o.line, col, sev, rule, msg});
   }
   return out;
 }
 
+namespace {
+
+// All errors rather than the first; columns where glslang can give them.
+EShMessages message_flags() {
+  int flags = EShMsgDefault | EShMsgCascadingErrors;
+#if defined(GLSLANG_VERSION_MAJOR) && GLSLANG_VERSION_MAJOR >= 15
+  flags |= EShMsgDisplayErrorColumn;
+#endif
+  return static_cast<EShMessages>(flags);
+}
+
+}  // namespace
+
 void compile_stage(StageUnit& unit) {
   ensure_glslang_initialized();
-  unit.shader = std::make_unique<glslang::TShader>(to_glslang(unit.stage));
+  unit.shader = std::make_shared<glslang::TShader>(to_glslang(unit.stage));
   const char* text = unit.source.text.c_str();
   int length = static_cast<int>(unit.source.text.size());
   const char* name = kLogName;
   unit.shader->setStringsWithLengthsAndNames(&text, &length, &name, 1);
   // Without #version the file is checked as 330 core (missing-version reports the
   // omission); glslang's own default (ES 100) would only add misleading errors.
-  auto messages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
-  unit.parsed = unit.shader->parse(GetDefaultResources(), 330, ECoreProfile, false, false, messages);
+  unit.compiled = unit.shader->parse(GetDefaultResources(), 330, ECoreProfile, false, false, message_flags());
   unit.compiler = parse_glslang_log(unit.shader->getInfoLog(), unit, "compile");
-  if (!unit.parsed && !has_errors(unit.compiler))
+  if (!unit.compiled && !has_errors(unit.compiler))
     unit.compiler.push_back(make_error(unit.path, 0, 0, "compile", "glslang rejected the shader"));
 }
 
@@ -136,12 +162,11 @@ std::string gl_type_name(int e) {
 
 LinkResult link_stages(StageUnit& vs, StageUnit& fs) {
   LinkResult r;
-  if (!vs.parsed || !fs.parsed) return r;
-  r.program = std::make_unique<glslang::TProgram>();
+  if (!vs.compiled || !fs.compiled) return r;
+  r.program = std::make_shared<glslang::TProgram>();
   r.program->addShader(vs.shader.get());
   r.program->addShader(fs.shader.get());
-  auto messages = static_cast<EShMessages>(EShMsgDefault | EShMsgCascadingErrors);
-  r.linked = r.program->link(messages);
+  r.linked = r.program->link(message_flags());
   // Link messages have no location: "ERROR: Linking fragment stage: Types must match:"
   // then indented lines naming the variable. Each goes to the declaration it names.
   std::istringstream in(r.program->getInfoLog());
@@ -182,14 +207,17 @@ LinkResult link_stages(StageUnit& vs, StageUnit& fs) {
       }
       for (const std::string& name : names) {
         for (StageUnit* u : {&fs, &vs}) {
-          const Declaration* d = find_declaration(u->scan, name, {"in", "out", "uniform", "varying", "attribute"});
-          for (const auto& b : u->scan.declarations)  // "Block: VS_OUT" names a block by its type
-            if (!d && b.is_block && b.type == name) d = &b;
+          if (!u->syntax) continue;
+          const TranslationUnit& ast = u->syntax->unit;
+          const Symbol* d = find_global(ast, name, {Storage::in, Storage::out, Storage::uniform, Storage::varying,
+                                                    Storage::attribute});
+          if (!d)  // "Block: VS_OUT" names a block by its type
+            d = find_block(ast, name, {Storage::in, Storage::out, Storage::uniform, Storage::varying, Storage::buffer});
           if (d) {
-            Origin o = u->source.origin(d->line);
+            Origin o = u->source.origin(d->loc.line);
             current->file = u->source.files[o.file];
             current->line = o.line;
-            current->column = d->column;
+            current->column = d->loc.column;
             break;
           }
         }

@@ -91,16 +91,11 @@ bool load_config(const std::string& path, LintConfig& out, Diagnostics& diags) {
   return diags.size() == before;
 }
 
-void apply_config(const LintConfig& config, Diagnostics& ds) {
-  if (config.disabled.empty() && config.severities.empty()) return;
-  Diagnostics kept;
-  for (auto& d : ds) {
-    if (config.disabled.count(d.rule)) continue;
-    auto it = config.severities.find(d.rule);
-    if (it != config.severities.end()) d.severity = it->second;
-    kept.push_back(std::move(d));
-  }
-  ds = std::move(kept);
+bool configure(const LintConfig& config, Diagnostic& d) {
+  if (config.disabled.count(d.rule)) return false;
+  auto it = config.severities.find(d.rule);
+  if (it != config.severities.end()) d.severity = it->second;
+  return true;
 }
 
 }  // namespace sc::lint

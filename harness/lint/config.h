@@ -27,7 +27,7 @@ std::string find_config_upward(const std::string& shader_path);
 // Reads a config file; every problem is a "config" error diagnostic. Returns false if any.
 bool load_config(const std::string& path, LintConfig& out, Diagnostics& diagnostics);
 
-// Drops findings of disabled rules and applies configured severities.
-void apply_config(const LintConfig& config, Diagnostics& ds);
+// Applies `config` to one finding: false when its rule is disabled, else its severity is set.
+bool configure(const LintConfig& config, Diagnostic& d);
 
 }  // namespace sc::lint

@@ -10,6 +10,8 @@
 #include "cases/case_loader.h"
 #include "lint/compiler.h"
 #include "lint/config.h"
+#include "lint/finding_list.h"
+#include "lint/frontend/parser.h"
 #include "lint/mesa_check.h"
 #include "lint/rule_registry.h"
 #include "lint/suppress.h"
@@ -17,7 +19,12 @@
 namespace sc::lint {
 
 void LintResult::merge(LintResult&& o) {
-  for (auto& d : o.diagnostics) diagnostics.push_back(std::move(d));
+  int offset = static_cast<int>(diagnostics.size());
+  related_to.resize(diagnostics.size(), -1);
+  for (size_t i = 0; i < o.diagnostics.size(); ++i) {
+    diagnostics.push_back(std::move(o.diagnostics[i]));
+    related_to.push_back(o.is_related(i) ? o.related_to[i] + offset : -1);
+  }
   suppressed += o.suppressed;
   files += o.files;
   paths.insert(paths.end(), o.paths.begin(), o.paths.end());
@@ -57,84 +64,76 @@ void list_shaders(const std::string& dir, std::vector<std::string>& out) {
   }
 }
 
-void sort_unique(Diagnostics& ds, const std::vector<std::string>& file_order) {
-  auto rank = [&](const std::string& f) {
-    auto it = std::find(file_order.begin(), file_order.end(), f);
-    return it == file_order.end() ? file_order.size() : static_cast<size_t>(it - file_order.begin());
-  };
-  std::stable_sort(ds.begin(), ds.end(), [&](const Diagnostic& a, const Diagnostic& b) {
-    size_t ra = rank(a.file), rb = rank(b.file);
-    if (ra != rb) return ra < rb;
-    if (a.file != b.file) return a.file < b.file;
-    if (a.line != b.line) return a.line < b.line;
-    return a.column < b.column;
-  });
-  Diagnostics out;
-  for (auto& d : ds) {
-    bool dup = std::any_of(out.begin(), out.end(), [&](const Diagnostic& o) {
-      return o.file == d.file && o.line == d.line && o.column == d.column && o.rule == d.rule && o.message == d.message;
-    });
-    if (!dup) out.push_back(std::move(d));
+// What linting produced before it becomes a LintResult: findings keep their symbols
+// (for removing duplicates) until the very end.
+struct Report {
+  FindingList findings;
+  int suppressed = 0;
+  int files = 0;
+  std::vector<std::string> paths;
+  bool setup_error = false;
+
+  void merge(Report&& o) {
+    for (Finding& f : o.findings) findings.push_back(std::move(f));
+    suppressed += o.suppressed;
+    files += o.files;
+    paths.insert(paths.end(), o.paths.begin(), o.paths.end());
+    setup_error = setup_error || o.setup_error;
   }
-  ds = std::move(out);
-}
 
-// glslang warns about `attribute`/`varying` ("deprecated"); deprecated-builtin says the
-// same with the fix, so the compiler's line goes. Likewise a glslang "Types must match"
-// link error next to interface-mismatch's located finding.
-// "fragment shader varying fragPos not written" -> "fragPos" for word "varying ".
-std::string mesa_word_after(const std::string& msg, const std::string& word) {
-  size_t p = msg.find(word);
-  if (p == std::string::npos) return "";
-  p += word.size();
-  size_t e = msg.find(' ', p);
-  return msg.substr(p, e == std::string::npos ? std::string::npos : e - p);
-}
-
-// Mesa names variables as `name'.
-std::string mesa_quoted_name(const std::string& msg) {
-  size_t open = msg.find('`');
-  size_t close = open == std::string::npos ? open : msg.find('\'', open + 1);
-  return close == std::string::npos ? "" : msg.substr(open + 1, close - open - 1);
-}
-
-// --mesa: Mesa's "`x' used uninitialized" and its interface link messages say what
-// read-before-write and the interface rules already said (with a fix); keep the rules'.
-void drop_duplicates_of_rules(Diagnostics& ds) {
-  std::set<std::pair<std::string, int>> deprecated, mismatch;
-  std::set<std::string> interface_names, uninitialised;
-  for (const auto& d : ds) {
-    if (d.rule == "deprecated-builtin") deprecated.insert({d.file, d.line});
-    if (d.rule == "interface-mismatch") mismatch.insert({d.file, d.line});
-    size_t q = d.message.find('\'');
-    size_t q2 = q == std::string::npos ? q : d.message.find('\'', q + 1);
-    std::string name = q2 == std::string::npos ? "" : d.message.substr(q + 1, q2 - q - 1);
-    if (d.rule.compare(0, 10, "interface-") == 0) interface_names.insert(name);
-    if (d.rule == "read-before-write") uninitialised.insert(d.file + ":" + std::to_string(d.line) + ":" + name);
+  LintResult result() && {
+    LintResult r;
+    flatten_into(std::move(findings), r);
+    r.suppressed = suppressed;
+    r.files = files;
+    r.paths = std::move(paths);
+    r.setup_error = setup_error;
+    return r;
   }
-  ds.erase(std::remove_if(ds.begin(), ds.end(),
-                          [&](const Diagnostic& d) {
-                            if (d.rule == "compile" && d.severity == Severity::warning &&
-                                d.message.find("deprecated") != std::string::npos)
-                              return deprecated.count({d.file, d.line}) > 0;
-                            if (d.rule == "link" && mismatch.count({d.file, d.line})) return true;
-                            if (d.rule == "mesa-link") return interface_names.count(mesa_quoted_name(d.message)) > 0 ||
-                                                              interface_names.count(mesa_word_after(d.message, "varying ")) > 0;
-                            if (d.rule == "mesa-compile" && d.message.find("used uninitialized") != std::string::npos)
-                              return uninitialised.count(d.file + ":" + std::to_string(d.line) + ":" +
-                                                         mesa_quoted_name(d.message)) > 0;
-                            return false;
-                          }),
-           ds.end());
-}
+};
 
 // A compiled pair (or single stage) kept alive while rules look at it.
 struct Analysis {
   std::unique_ptr<StageUnit> vertex, fragment;  // either may be null for a single file
   LinkResult link;
-  LintResult result;
-  ~Analysis() { link.program.reset(); }  // the program refers to the shaders: destroy it first
+  Report report;
+  ~Analysis() { link.program.reset(); }  // the program refers to the shaders: release it first
 };
+
+// The rules a stage's incomplete syntax tree keeps from running: the rules of the
+// stage, and in a pair the rules that read both stages. The note says so, where the
+// text went missing (an #include) or the front end's parser stopped, rather than
+// leaving the user to wonder why a rule was quiet.
+Diagnostic skipped_rules_note(const StageUnit& u, bool pair, const std::vector<std::unique_ptr<Rule>>& rules) {
+  const SyntaxTree& t = *u.syntax;
+  Diagnostic d{u.path, 0, 0, Severity::note, "syntax", ""};
+  std::string why;
+  if (!u.source.diagnostics.empty()) {
+    const Diagnostic& inc = u.source.diagnostics.front();
+    d.file = inc.file;
+    d.line = inc.line;
+    d.column = inc.column;
+    why = "part of this shader is missing (an #include could not be expanded)";
+  } else {
+    why = "the linter's GLSL parser could not read all of this shader";
+    if (!t.diagnostics.empty()) {
+      const Diagnostic& first = t.diagnostics.front();
+      Origin o = u.source.origin(first.line);
+      d.file = u.source.files[o.file];
+      d.line = o.line;
+      d.column = first.column;
+      why += " (" + first.message + ")";
+    }
+  }
+  d.message = why + ", so the rules that need its syntax tree did not run on it";
+  if (pair) {
+    std::string names;
+    for (const auto& r : rules)
+      if (r->is_pair_rule() || r->needs_partner()) names += std::string(names.empty() ? "" : ", ") + r->id();
+    d.message += "; nor did the rules that check both stages of the pair (" + names + ")";
+  }
+  return d;
+}
 
 }  // namespace
 
@@ -146,7 +145,7 @@ struct Linter::Impl {
   std::unique_ptr<MesaChecker> mesa;
   bool mesa_failed = false;
 
-  std::unique_ptr<StageUnit> load(const std::string& path, Stage stage, LintResult& r) {
+  std::unique_ptr<StageUnit> load(const std::string& path, Stage stage, Report& r) {
     auto u = std::make_unique<StageUnit>();
     u->stage = stage;
     u->path = path;
@@ -154,16 +153,20 @@ struct Linter::Impl {
     r.paths.push_back(path);
     if (!load_source(path, options.include_dirs, u->source)) {
       r.setup_error = true;
-      for (auto& d : u->source.diagnostics) r.diagnostics.push_back(d);
+      append_diagnostics(r.findings, std::move(u->source.diagnostics));
       return nullptr;
     }
     u->scan = scan_source(u->source.text);
+    u->syntax = parse_glsl(u->scan.lexed, ParseOptions{stage});
+    // Without an #include's text the tree is not the whole stage: rules judging the whole
+    // stage (an unused uniform, a pair's interface) could be wrong.
+    if (!u->source.diagnostics.empty()) u->syntax->complete = false;
     compile_stage(*u);
     return u;
   }
 
   // Finds, loads and caches the config that applies to `shader_path`.
-  const LintConfig* config_for(const std::string& shader_path, LintResult& r) {
+  const LintConfig* config_for(const std::string& shader_path, Report& r) {
     std::string path = options.config_path;
     if (path.empty() && options.find_config) path = find_config_upward(shader_path);
     if (path.empty()) return nullptr;
@@ -175,37 +178,55 @@ struct Linter::Impl {
     LintConfig c;
     Diagnostics ds;
     if (!load_config(path, c, ds)) {
-      if (bad_configs.insert(path).second)
-        for (auto& d : ds) r.diagnostics.push_back(d);
+      if (bad_configs.insert(path).second) append_diagnostics(r.findings, std::move(ds));
       r.setup_error = true;
     }
     return &configs.emplace(path, c).first->second;
   }
 
+  // Configured severities, disabled rules and NOLINT, for rule findings.
+  void configure_and_suppress(FindingList& findings, const std::string& config_from, Report& r,
+                              std::map<std::string, std::string>& sources) {
+    if (const LintConfig* c = config_for(config_from, r)) {
+      FindingList kept;
+      for (Finding& f : findings)
+        if (configure(*c, f.diagnostic)) kept.push_back(std::move(f));
+      findings = std::move(kept);
+    }
+    r.suppressed += apply_suppressions(findings, sources);
+  }
+
   void analyse(Analysis& a) {
-    LintResult& r = a.result;
+    Report& r = a.report;
     std::vector<StageUnit*> units;
     for (StageUnit* u : {a.vertex.get(), a.fragment.get()})
       if (u) units.push_back(u);
-    Diagnostics compiler, findings;
+    Diagnostics compiler;
+    FindingList findings;
     for (StageUnit* u : units) {
       for (auto& d : u->source.diagnostics) compiler.push_back(d);
       for (auto& d : u->compiler) compiler.push_back(d);
     }
-    if (a.vertex && a.fragment) {
+    const bool pair = a.vertex && a.fragment;
+    if (pair) {
       a.vertex->partner = a.fragment.get();
       a.fragment->partner = a.vertex.get();
-      if (a.vertex->parsed && a.fragment->parsed) {
+      if (a.vertex->compiled && a.fragment->compiled) {
         a.link = link_stages(*a.vertex, *a.fragment);
         for (auto& d : a.link.diagnostics) compiler.push_back(d);
       }
     }
+    // The rules read the front end's trees, whatever glslang thought of the stages: a
+    // stage glslang rejects (Mesa may not) still gets its findings when the tree is whole.
+    const bool whole_pair = pair && a.vertex->ast() && a.fragment->ast();
     for (const auto& rule : rules) {
       Findings out(*rule, findings);
-      for (StageUnit* u : units) rule->check_stage(*u, out);
-      if (a.vertex && a.fragment && a.vertex->parsed && a.fragment->parsed)
-        rule->check_pair(*a.vertex, *a.fragment, out);
+      for (StageUnit* u : units)
+        if (!(pair && rule->needs_partner() && !whole_pair)) rule->check_stage(*u, out);
+      if (whole_pair) rule->check_pair(*a.vertex, *a.fragment, out);
     }
+    for (StageUnit* u : units)
+      if (u->syntax && !u->syntax->complete) compiler.push_back(skipped_rules_note(*u, pair, rules));
     if (options.mesa) {
       if (!mesa && !mesa_failed) {
         std::string err;
@@ -213,51 +234,54 @@ struct Linter::Impl {
         if (!mesa) {
           mesa_failed = true;
           r.setup_error = true;
-          r.diagnostics.push_back(make_error("", 0, 0, "mesa-compile", "--mesa: " + err));
+          compiler.push_back(make_error("", 0, 0, "mesa-compile", "--mesa: " + err));
         }
       }
       if (mesa) merge_mesa(compiler, mesa->check(a.vertex.get(), a.fragment.get()));
     }
-    if (const LintConfig* c = config_for(units.back()->path, r)) apply_config(*c, findings);
     std::map<std::string, std::string> sources;
     for (StageUnit* u : units)
       for (size_t i = 0; i < u->source.files.size(); ++i) sources[u->source.files[i]] = u->source.contents[i];
-    r.suppressed += apply_suppressions(findings, sources);
-    for (auto& d : compiler) r.diagnostics.push_back(std::move(d));
-    for (auto& d : findings) r.diagnostics.push_back(std::move(d));
-    drop_duplicates_of_rules(r.diagnostics);
+    configure_and_suppress(findings, units.back()->path, r, sources);
+    FindingList all;
+    append_diagnostics(all, std::move(compiler));
+    for (Finding& f : findings) all.push_back(std::move(f));
+    drop_repeats_of_rules(all);
     std::vector<std::string> order;
     for (StageUnit* u : units) order.push_back(u->path);
-    sort_unique(r.diagnostics, order);
+    sort_unique(all, order);
+    for (Finding& f : all) r.findings.push_back(std::move(f));
   }
 
-  bool stage_of(const std::string& path, Stage& s, LintResult& r) {
-    if (options.stage_override) { s = options.stage; return true; }
+  bool stage_of(const std::string& path, Stage& s, Report& r) {
+    if (options.stage_override) {
+      s = options.stage;
+      return true;
+    }
     if (stage_from_path(path, s)) return true;
     r.setup_error = true;
-    r.diagnostics.push_back(make_error(path, 0, 0, "stage",
-                                       "cannot tell the shader stage from the file name: use .vert/.vs/.vsh or "
-                                       ".frag/.fs/.fsh (or .vert.glsl/.frag.glsl), or give --stage"));
+    append_diagnostics(r.findings, {make_error(path, 0, 0, "stage",
+                                               "cannot tell the shader stage from the file name: use .vert/.vs/.vsh or "
+                                               ".frag/.fs/.fsh (or .vert.glsl/.frag.glsl), or give --stage")});
     return false;
   }
 
   std::unique_ptr<Analysis> pair(const std::string& vs, const std::string& fs) {
     auto a = std::make_unique<Analysis>();
-    a->vertex = load(vs, Stage::vertex, a->result);
-    a->fragment = load(fs, Stage::fragment, a->result);
-    if (!a->vertex || !a->fragment) {
-      // Lint what could be read on its own.
-      if (a->vertex || a->fragment) {
-        LintResult keep = std::move(a->result);
-        a->result = LintResult{};
-        analyse(*a);
-        keep.merge(std::move(a->result));
-        a->result = std::move(keep);
-      }
-      return a;
-    }
-    analyse(*a);
+    a->vertex = load(vs, Stage::vertex, a->report);
+    a->fragment = load(fs, Stage::fragment, a->report);
+    if (a->vertex || a->fragment) analyse(*a);  // what could be read is linted on its own
     return a;
+  }
+
+  Report file(const std::string& path, Stage s) {
+    Analysis a;
+    auto u = load(path, s, a.report);
+    if (u) {
+      (s == Stage::vertex ? a.vertex : a.fragment) = std::move(u);
+      analyse(a);
+    }
+    return std::move(a.report);
   }
 };
 
@@ -268,36 +292,31 @@ Linter::Linter(LintOptions options) : impl_(std::make_unique<Impl>()) {
 Linter::~Linter() = default;
 
 LintResult Linter::lint_pair(const std::string& vs, const std::string& fs) {
-  return std::move(impl_->pair(vs, fs)->result);
+  return std::move(impl_->pair(vs, fs)->report).result();
 }
 
 LintResult Linter::lint_file(const std::string& path) {
-  LintResult r;
+  Report r;
   Stage s;
-  if (!impl_->stage_of(path, s, r)) return r;
-  Analysis a;
-  auto u = impl_->load(path, s, a.result);
-  if (!u) return std::move(a.result);
-  (s == Stage::vertex ? a.vertex : a.fragment) = std::move(u);
-  impl_->analyse(a);
-  return std::move(a.result);
+  if (!impl_->stage_of(path, s, r)) return std::move(r).result();
+  return impl_->file(path, s).result();
 }
 
 LintResult Linter::lint_paths(const std::vector<std::string>& paths) {
-  LintResult r;
+  Report r;
   std::vector<std::string> files;
   for (const auto& p : paths) {
     if (is_dir(p)) {
       size_t before = files.size();
       list_shaders(p, files);
       if (files.size() == before)
-        r.diagnostics.push_back(make_warning(p, 0, 0, "io", "no shader files (.vert, .frag, ...) in this folder"));
+        append_diagnostics(r.findings, {make_warning(p, 0, 0, "io", "no shader files (.vert, .frag, ...) in this folder")});
       continue;
     }
     struct stat st;
     if (::stat(p.c_str(), &st) != 0) {
       r.setup_error = true;
-      r.diagnostics.push_back(make_error(p, 0, 0, "io", "no such file or folder"));
+      append_diagnostics(r.findings, {make_error(p, 0, 0, "io", "no such file or folder")});
       continue;
     }
     files.push_back(p);
@@ -319,30 +338,29 @@ LintResult Linter::lint_paths(const std::vector<std::string>& paths) {
     const std::string *vs = nullptr, *fs = nullptr;
     int nv = 0, nf = 0;
     for (const auto& [f, s] : group) {
-      if (s == Stage::vertex) { vs = &f; ++nv; }
-      else { fs = &f; ++nf; }
+      if (s == Stage::vertex) {
+        vs = &f;
+        ++nv;
+      } else {
+        fs = &f;
+        ++nf;
+      }
     }
     if (nv == 1 && nf == 1) {
-      r.merge(lint_pair(*vs, *fs));
+      r.merge(std::move(impl_->pair(*vs, *fs)->report));
       continue;
     }
-    for (const auto& [f, s] : group) {
-      Analysis a;
-      auto u = impl_->load(f, s, a.result);
-      if (u) {
-        (s == Stage::vertex ? a.vertex : a.fragment) = std::move(u);
-        impl_->analyse(a);
-      }
-      r.merge(std::move(a.result));
-    }
+    for (const auto& [f, s] : group) r.merge(impl_->file(f, s));
   }
-  return r;
+  return std::move(r).result();
 }
 
 LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
-  LintResult r;
-  std::vector<std::string> files = find_case_files(case_paths, r.diagnostics);
-  if (!r.diagnostics.empty()) r.setup_error = true;
+  Report r;
+  Diagnostics found;
+  std::vector<std::string> files = find_case_files(case_paths, found);
+  if (!found.empty()) r.setup_error = true;
+  append_diagnostics(r.findings, std::move(found));
   std::map<std::pair<std::string, std::string>, std::unique_ptr<Analysis>> pairs;
   std::vector<std::pair<std::string, std::string>> order;
   struct Job {
@@ -358,7 +376,7 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
     r.paths.push_back(f);
     loads.push_back(load_case_file(f));
     CaseLoad& load = loads.back();
-    for (auto& d : load.diagnostics) r.diagnostics.push_back(d);
+    append_diagnostics(r.findings, Diagnostics(load.diagnostics));
     if (!load.spec) {
       r.setup_error = true;
       continue;
@@ -372,7 +390,7 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
       jobs.push_back(Job{f, key, &obj.uniforms});
     }
   }
-  for (const auto& key : order) r.merge(LintResult(pairs[key]->result));
+  for (const auto& key : order) r.merge(Report(pairs[key]->report));
   for (const Job& job : jobs) {
     Analysis& a = *pairs[job.key];
     if (!a.vertex || !a.fragment || !a.link.linked) continue;  // the pair's own errors are reported already
@@ -383,28 +401,17 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
     ctx.case_file = job.case_file;
     ctx.values = job.values;
     ctx.builtin_names = {"model", "view", "projection", "viewPos"};
-    Diagnostics findings;
+    FindingList findings;
     for (const auto& rule : impl_->rules) {
       Findings out(*rule, findings);
       rule->check_bindings(ctx, out);
     }
-    if (const LintConfig* c = impl_->config_for(job.case_file, r)) apply_config(*c, findings);
     std::map<std::string, std::string> sources;
-    r.suppressed += apply_suppressions(findings, sources);
-    for (auto& d : findings) r.diagnostics.push_back(std::move(d));
+    impl_->configure_and_suppress(findings, job.case_file, r, sources);
+    for (Finding& f : findings) r.findings.push_back(std::move(f));
   }
-  sort_unique(r.diagnostics, files);
-  return r;
-}
-
-LintResult lint_pair(const std::string& vs, const std::string& fs, const LintOptions& options) {
-  Linter l(options);
-  return l.lint_pair(vs, fs);
-}
-
-LintResult lint_paths(const std::vector<std::string>& paths, const LintOptions& options) {
-  Linter l(options);
-  return l.lint_paths(paths);
+  sort_unique(r.findings, files);
+  return std::move(r).result();
 }
 
 }  // namespace sc::lint

@@ -7,9 +7,13 @@
 //
 // Every finding is an sc::Diagnostic on the user's own file and line (through
 // #include), with a rule id: "compile" / "link" (glslang), "mesa-compile" /
-// "mesa-link" (--mesa), "include", "io", "stage", "config", or a rule's id
-// (`shadercheck lint --list-rules`). Configured severities, disabled rules and
+// "mesa-link" (--mesa), "include", "io", "stage", "config", "syntax" (the linter's own
+// parser could not read a stage, so rules were skipped), or a rule's id
+// (`shadercheck lint --list-rules`). A finding's related locations follow it as `note`
+// diagnostics (related_to says whose). Configured severities, disabled rules and
 // NOLINT suppressions are already applied; `suppressed` counts what NOLINT removed.
+// The rules read the linter's own front end (lint/frontend); glslang is used through
+// its public API for compile and link errors and reflection only.
 // Nothing here prints or exits, and nothing loads GL or image libraries (--mesa
 // dlopens libOSMesa only when asked).
 #pragma once
@@ -32,7 +36,10 @@ struct LintOptions {
 };
 
 struct LintResult {
-  Diagnostics diagnostics;   // sorted by file, line and column; duplicates removed
+  Diagnostics diagnostics;   // sorted by file, line and column; duplicates removed; a finding's
+                             // related notes ("declared here") directly after it
+  std::vector<int> related_to;  // per diagnostic: the index of the finding a related note belongs
+                                // to, -1 for a finding (may be shorter than diagnostics: -1)
   int suppressed = 0;        // findings removed by NOLINT / NOLINTNEXTLINE
   int files = 0;             // shader (and case) files looked at
   std::vector<std::string> paths;  // those files, in the order they were linted
@@ -40,6 +47,7 @@ struct LintResult {
                              // the CLI exits with ExitStatus::usage
 
   void merge(LintResult&& other);
+  bool is_related(size_t i) const { return i < related_to.size() && related_to[i] >= 0; }
 };
 
 class Linter {
@@ -64,10 +72,6 @@ class Linter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// Shorthands for a one-off call (a new Linter each time).
-LintResult lint_pair(const std::string& vertex_path, const std::string& fragment_path, const LintOptions& options = {});
-LintResult lint_paths(const std::vector<std::string>& paths, const LintOptions& options = {});
 
 // True when `ds` has a finding at or above `threshold` (the CLI's --fail-on).
 bool fails(const Diagnostics& ds, Severity threshold);

@@ -64,7 +64,8 @@ std::string format_text(const LintResult& r, std::map<std::string, std::string>&
 
 std::string format_summary(const LintResult& r) {
   int n[3] = {0, 0, 0};
-  for (const auto& d : r.diagnostics) ++n[static_cast<int>(d.severity)];
+  for (size_t i = 0; i < r.diagnostics.size(); ++i)
+    if (!r.is_related(i)) ++n[static_cast<int>(r.diagnostics[i].severity)];  // a related note is part of its finding
   auto count = [](int k, const char* word) {
     return std::to_string(k) + " " + word + (k == 1 ? "" : "s");
   };
@@ -77,10 +78,17 @@ std::string format_summary(const LintResult& r) {
 std::string format_json(const LintResult& r) {
   json ds = json::array();
   int n[3] = {0, 0, 0};
-  for (const auto& d : r.diagnostics) {
+  for (size_t i = 0; i < r.diagnostics.size(); ++i) {
+    const Diagnostic& d = r.diagnostics[i];
+    json entry = {{"file", d.file}, {"line", d.line}, {"column", d.column}, {"severity", severity_name(d.severity)},
+                  {"rule", d.rule}, {"message", d.message}};
+    if (r.is_related(i)) {
+      // A related location belongs to its finding: {"notes": [{file, line, column, message}]}.
+      if (!ds.empty()) ds.back()["notes"].push_back(entry);
+      continue;
+    }
     ++n[static_cast<int>(d.severity)];
-    ds.push_back({{"file", d.file}, {"line", d.line}, {"column", d.column}, {"severity", severity_name(d.severity)},
-                  {"rule", d.rule}, {"message", d.message}});
+    ds.push_back(entry);
   }
   json doc = {{"version", 1},
               {"files", r.paths},
@@ -161,7 +169,34 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
   }
   json results = json::array();
   json notifications = json::array();
-  for (const auto& d : r.diagnostics) {
+  auto location = [&](const Diagnostic& d) {
+    std::string rel = relative_to(d.file, abs_root);
+    json artifact;
+    if (!rel.empty() && rel[0] == '/') artifact = {{"uri", "file://" + uri_encode(rel)}};
+    else artifact = {{"uri", uri_encode(rel)}, {"uriBaseId", "%SRCROOT%"}};
+    json phys = {{"artifactLocation", artifact}};
+    if (d.line > 0) {
+      json region = {{"startLine", d.line}};
+      if (d.column > 0) region["startColumn"] = d.column;
+      phys["region"] = region;
+    }
+    return json{{"physicalLocation", phys}};
+  };
+  std::vector<int> result_of(r.diagnostics.size(), -1);  // diagnostic index -> index in results
+  for (size_t i = 0; i < r.diagnostics.size(); ++i) {
+    const Diagnostic& d = r.diagnostics[i];
+    if (r.is_related(i)) {
+      // A related note ("declared here") is a relatedLocation of its finding's result.
+      int parent_index = static_cast<size_t>(r.related_to[i]) < result_of.size() ? result_of[r.related_to[i]] : -1;
+      if (parent_index >= 0 && !d.file.empty()) {
+        json& parent = results[static_cast<size_t>(parent_index)];
+        json loc = location(d);
+        loc["id"] = parent.contains("relatedLocations") ? parent["relatedLocations"].size() : size_t{0};
+        loc["message"] = {{"text", d.message}};
+        parent["relatedLocations"].push_back(loc);
+      }
+      continue;
+    }
     if (d.file.empty()) {
       // Code scanning wants a location on every result; tool-level problems (no file)
       // are reported as notifications of the invocation instead.
@@ -175,19 +210,8 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
                 {"message", {{"text", d.message}}}};
     auto it = index.find(res["ruleId"].get<std::string>());
     if (it != index.end()) res["ruleIndex"] = it->second;
-    if (!d.file.empty()) {
-      std::string rel = relative_to(d.file, abs_root);
-      json artifact;
-      if (!rel.empty() && rel[0] == '/') artifact = {{"uri", "file://" + uri_encode(rel)}};
-      else artifact = {{"uri", uri_encode(rel)}, {"uriBaseId", "%SRCROOT%"}};
-      json phys = {{"artifactLocation", artifact}};
-      if (d.line > 0) {
-        json region = {{"startLine", d.line}};
-        if (d.column > 0) region["startColumn"] = d.column;
-        phys["region"] = region;
-      }
-      res["locations"] = json::array({{{"physicalLocation", phys}}});
-    }
+    res["locations"] = json::array({location(d)});
+    result_of[i] = static_cast<int>(results.size());
     results.push_back(res);
   }
   json run = {{"tool",

@@ -1,45 +1,45 @@
 // The rule interface. A rule is one class in one file under lint/rules/, with a
 // stable kebab-case id, a default severity and a one-line doc, listed once in
-// rule_registry.cpp. Rules see compiled stages (glslang AST + token scan) and,
-// when a vertex and a fragment shader are linted together, the pair; the
-// binding rules see a case file's uniform values next to the program's uniforms.
-// Rules never print: they add findings, and the driver applies the configured
-// severity, suppressions and output format.
+// rule_registry.cpp. Rules see each stage (tokens, and the syntax tree of
+// lint/frontend when the front end parsed the whole stage) and, when a vertex and a
+// fragment shader are linted together, the pair; the binding rules see a case
+// file's uniform values next to the program's uniforms. Rules never print: they add
+// findings, and the driver applies the configured severity, suppressions and output
+// format.
 #pragma once
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <glslang/Public/ShaderLang.h>
-
 #include "cases/case_spec.h"
 #include "core/diagnostic.h"
+#include "lint/frontend/ast.h"
 #include "lint/source.h"
 #include "lint/stage.h"
 #include "render/glsl_type.h"
 
-class TIntermNode;
+namespace glslang {
+class TShader;
+}
 
 namespace sc::lint {
 
-// One shader stage, read, scanned and compiled.
+// One shader stage, read, scanned, parsed by the front end and compiled by glslang.
 struct StageUnit {
   Stage stage = Stage::vertex;
-  std::string path;                        // as the user gave it
-  SourceText source;                       // expanded text + line map
-  ScannedSource scan;                      // tokens, comments, #version, declarations
-  std::unique_ptr<glslang::TShader> shader;
-  bool parsed = false;                     // glslang accepted it: the AST is complete
-  Diagnostics compiler;                    // glslang's messages, on the user's lines
-  const StageUnit* partner = nullptr;      // the other stage when linted as a pair
+  std::string path;                          // as the user gave it
+  SourceText source;                         // expanded text + line map
+  ScannedSource scan;                        // tokens, comments, #version
+  std::unique_ptr<SyntaxTree> syntax;        // the front end's tree of source.text
+  std::shared_ptr<glslang::TShader> shader;  // glslang's compile of source.text (for linking)
+  bool compiled = false;                     // glslang accepted the stage
+  Diagnostics compiler;                      // glslang's messages, on the user's lines
+  const StageUnit* partner = nullptr;        // the other stage when linted as a pair
 
-  TIntermNode* root() const;               // null unless parsed
+  // The syntax tree when the front end parsed the whole stage (no syntax error), else
+  // null: rules that reason about the whole stage must not run on part of it.
+  const TranslationUnit* ast() const { return syntax && syntax->complete ? &syntax->unit : nullptr; }
 };
-
-// The column of the last token `word` on expanded line `line` at or before `column`
-// (any on the line when none is before it), else `column`. AST locations point at a
-// call's closing parenthesis; findings read better at the function's name.
-int token_column(const StageUnit& unit, int line, int column, const std::string& word);
 
 // A uniform the linked program reports as active (glslang reflection).
 struct ReflectedUniform {
@@ -58,19 +58,36 @@ struct BindingContext {
   std::vector<std::string> builtin_names;  // uniforms shadercheck sets itself (model, view, ...)
 };
 
+// One finding of a rule: the diagnostic, the symbol it is about (with the rule and the
+// location, what makes two findings the same one), and related locations as notes
+// ("the vertex output is declared here"), shown after it and in SARIF as relatedLocations.
+struct Finding {
+  Diagnostic diagnostic;
+  std::string symbol;
+  Diagnostics notes;
+};
+using FindingList = std::vector<Finding>;
+
 class Rule;
 
 // Where a rule puts its findings. Locations are in the unit's expanded text and are
 // mapped back to the file and line they came from (through #include).
 class Findings {
  public:
-  Findings(const Rule& rule, Diagnostics& out) : rule_(rule), out_(out) {}
-  void add(const StageUnit& unit, int expanded_line, int column, const std::string& message);
-  void add_in_file(const std::string& file, int line, int column, const std::string& message);
+  Findings(const Rule& rule, FindingList& out) : rule_(rule), out_(out) {}
+  void add(const StageUnit& unit, int expanded_line, int column, const std::string& message,
+           const std::string& symbol = "");
+  void add(const StageUnit& unit, Loc at, const std::string& message, const std::string& symbol = "") {
+    add(unit, at.line, at.column, message, symbol);
+  }
+  void add_in_file(const std::string& file, int line, int column, const std::string& message,
+                   const std::string& symbol = "");
+  // A related location of the finding added last.
+  void note(const StageUnit& unit, Loc at, const std::string& message);
 
  private:
   const Rule& rule_;
-  Diagnostics& out_;
+  FindingList& out_;
 };
 
 class Rule {
@@ -81,10 +98,15 @@ class Rule {
   virtual const char* doc() const = 0;        // one line, for --list-rules, the README and SARIF
   virtual const char* help() const { return doc(); }  // a longer explanation with the fix (SARIF help)
 
-  // Called for every stage; `unit.parsed` tells whether the AST is available.
+  // Called for every stage; `unit.ast()` is null when the front end could not parse all of it.
   virtual void check_stage(const StageUnit& unit, Findings& out) const {}
-  // Called once per linked pair (both stages parsed), after check_stage.
+  // True for rules whose check_stage needs the other stage's tree too when linted as a
+  // pair (unused-uniform): the driver skips them, with a note, when that tree is incomplete.
+  virtual bool needs_partner() const { return false; }
+  // Called once per pair whose stages the front end both parsed completely, after check_stage.
   virtual void check_pair(const StageUnit& vertex, const StageUnit& fragment, Findings& out) const {}
+  // True for rules that implement check_pair (for the note that says they were skipped).
+  virtual bool is_pair_rule() const { return false; }
   // Called per case object drawn with a pair (--cases).
   virtual void check_bindings(const BindingContext& ctx, Findings& out) const {}
 };

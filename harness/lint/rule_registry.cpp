@@ -41,6 +41,9 @@ const std::vector<ToolFindingInfo>& tool_finding_ids() {
       {"config", Severity::error, "a problem in a lint configuration file"},
       {"io", Severity::error, "a file that cannot be read"},
       {"stage", Severity::error, "a file whose shader stage cannot be told from its name"},
+      {"syntax", Severity::note,
+       "the linter's own GLSL parser could not read all of a stage, so the rules that need its syntax tree were "
+       "skipped (the note says where it stopped)"},
   };
   return ids;
 }

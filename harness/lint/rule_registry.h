@@ -13,7 +13,7 @@ namespace sc::lint {
 std::vector<std::unique_ptr<Rule>> make_all_rules();
 
 // Findings that do not come from a Rule class but carry a stable id too:
-// compile, link, include, mesa-compile, mesa-link, config, io, stage.
+// compile, link, include, mesa-compile, mesa-link, config, io, stage, syntax.
 struct ToolFindingInfo {
   const char* id;
   Severity severity;

@@ -1,5 +1,6 @@
 #include "lint/suppress.h"
 
+#include "core/glsl_lexer.h"
 #include "core/text_util.h"
 #include "lint/rule_registry.h"
 
@@ -7,37 +8,64 @@ namespace sc::lint {
 
 namespace {
 
-std::string line_of(const std::string& source, int line) {
-  size_t start = 0;
-  for (int l = 1; l < line; ++l) {
-    start = source.find('\n', start);
-    if (start == std::string::npos) return "";
-    ++start;
-  }
-  size_t end = source.find('\n', start);
-  return source.substr(start, end == std::string::npos ? std::string::npos : end - start);
+// A comment's text with the line each of its characters is on.
+struct CommentText {
+  std::string text;
+  int line = 0;  // line of text[0]
+};
+
+bool is_yaml(const std::string& file) {
+  auto ends = [&](const char* ext) {
+    std::string e = ext;
+    return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
+  };
+  return ends(".yaml") || ends(".yml");
 }
 
-// Looks for `marker` inside a comment on `text`; true if it names `rule` (or names none).
-bool marker_covers(const std::string& text, const std::string& marker, const std::string& rule, bool yaml) {
-  size_t comment = yaml ? text.find('#') : text.find("//");
-  size_t block = yaml ? std::string::npos : text.find("/*");
-  if (block != std::string::npos && (comment == std::string::npos || block < comment)) comment = block;
-  if (comment == std::string::npos) return false;
-  for (size_t pos = text.find(marker, comment); pos != std::string::npos; pos = text.find(marker, pos + 1)) {
-    size_t after = pos + marker.size();
-    // NOLINT must not match the start of NOLINTNEXTLINE.
-    if (marker == "NOLINT" && text.compare(after, 8, "NEXTLINE") == 0) continue;
-    if (after >= text.size() || text[after] != '(') return true;
-    size_t close = text.find(')', after);
-    std::string list = text.substr(after + 1, close == std::string::npos ? std::string::npos : close - after - 1);
-    size_t s = 0;
-    while (s <= list.size()) {
-      size_t comma = list.find(',', s);
-      std::string item = trim(list.substr(s, comma == std::string::npos ? std::string::npos : comma - s));
-      if (item == rule || item == "*") return true;
-      if (comma == std::string::npos) break;
-      s = comma + 1;
+std::vector<CommentText> comments_of(const std::string& source, bool yaml) {
+  std::vector<CommentText> out;
+  if (!yaml) {
+    for (const glsl::Comment& c : glsl::lex(source).comments) out.push_back({c.text, c.line});
+    return out;
+  }
+  // YAML: from a '#' to the end of its line.
+  int line = 1;
+  size_t start = 0;
+  while (start <= source.size()) {
+    size_t nl = source.find('\n', start);
+    std::string text = source.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    size_t hash = text.find('#');
+    if (hash != std::string::npos) out.push_back({text.substr(hash + 1), line});
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+    ++line;
+  }
+  return out;
+}
+
+// True when a `marker` on line `line` of one of the comments names `rule` (or names none).
+bool marker_covers(const std::vector<CommentText>& comments, const std::string& marker, int line,
+                   const std::string& rule) {
+  for (const CommentText& c : comments) {
+    const std::string& text = c.text;
+    for (size_t pos = text.find(marker); pos != std::string::npos; pos = text.find(marker, pos + 1)) {
+      int at = c.line;
+      for (size_t k = 0; k < pos; ++k) at += text[k] == '\n';
+      if (at != line) continue;
+      size_t after = pos + marker.size();
+      // NOLINT must not match the start of NOLINTNEXTLINE.
+      if (marker == "NOLINT" && text.compare(after, 8, "NEXTLINE") == 0) continue;
+      if (after >= text.size() || text[after] != '(') return true;
+      size_t close = text.find(')', after);
+      std::string list = text.substr(after + 1, close == std::string::npos ? std::string::npos : close - after - 1);
+      size_t s = 0;
+      while (s <= list.size()) {
+        size_t comma = list.find(',', s);
+        std::string item = trim(list.substr(s, comma == std::string::npos ? std::string::npos : comma - s));
+        if (item == rule || item == "*") return true;
+        if (comma == std::string::npos) break;
+        s = comma + 1;
+      }
     }
   }
   return false;
@@ -49,34 +77,38 @@ bool suppressible(const std::string& rule) {
   return !rule.empty();
 }
 
+bool suppressed_by(const Diagnostic& d, const std::vector<CommentText>& comments) {
+  if (d.line <= 0 || !suppressible(d.rule)) return false;
+  if (marker_covers(comments, "NOLINT", d.line, d.rule)) return true;
+  return d.line > 1 && marker_covers(comments, "NOLINTNEXTLINE", d.line - 1, d.rule);
+}
+
 }  // namespace
 
 bool is_suppressed(const Diagnostic& d, const std::string& source) {
-  if (d.line <= 0 || !suppressible(d.rule)) return false;
-  // Case files are YAML: their comments start with '#'.
-  auto ends = [&](const char* ext) {
-    std::string e = ext;
-    return d.file.size() >= e.size() && d.file.compare(d.file.size() - e.size(), e.size(), e) == 0;
-  };
-  bool yaml = ends(".yaml") || ends(".yml");
-  if (marker_covers(line_of(source, d.line), "NOLINT", d.rule, yaml)) return true;
-  return d.line > 1 && marker_covers(line_of(source, d.line - 1), "NOLINTNEXTLINE", d.rule, yaml);
+  return suppressed_by(d, comments_of(source, is_yaml(d.file)));
 }
 
-int apply_suppressions(Diagnostics& ds, std::map<std::string, std::string>& sources) {
+int apply_suppressions(FindingList& fs, std::map<std::string, std::string>& sources) {
+  std::map<std::string, std::vector<CommentText>> comments;  // by file, lexed once
   int removed = 0;
-  Diagnostics kept;
-  for (auto& d : ds) {
-    auto it = sources.find(d.file);
-    if (it == sources.end()) {
-      std::string text;
-      read_text_file(d.file, text);
-      it = sources.emplace(d.file, text).first;
+  FindingList kept;
+  for (Finding& f : fs) {
+    const Diagnostic& d = f.diagnostic;
+    auto it = comments.find(d.file);
+    if (it == comments.end()) {
+      auto src = sources.find(d.file);
+      if (src == sources.end()) {
+        std::string text;
+        read_text_file(d.file, text);
+        src = sources.emplace(d.file, text).first;
+      }
+      it = comments.emplace(d.file, comments_of(src->second, is_yaml(d.file))).first;
     }
-    if (is_suppressed(d, it->second)) ++removed;
-    else kept.push_back(std::move(d));
+    if (suppressed_by(d, it->second)) ++removed;
+    else kept.push_back(std::move(f));
   }
-  ds = std::move(kept);
+  fs = std::move(kept);
   return removed;
 }
 

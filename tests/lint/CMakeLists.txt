@@ -1,5 +1,5 @@
 # Tests of the lint half (sc_lint and `shadercheck lint`).
-#   sc_lint_tests  GoogleTest: every rule's inline expectations, the driver, the formats
+#   sc_lint_tests  GoogleTest: the front end, every rule's inline expectations, the driver, the formats
 #   lint_cli_*     the shadercheck binary: exit statuses, reference shaders, README table
 include(GoogleTest)
 
@@ -7,6 +7,7 @@ include(GoogleTest)
 get_filename_component(SC_LINT_REPO "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 
 add_executable(sc_lint_tests
+  frontend_test.cpp
   rule_expectations_test.cpp
   driver_test.cpp
   formats_test.cpp)

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "lint/compiler.h"
 #include "lint/config.h"
+#include "lint/frontend/parser.h"
 #include "lint/lint.h"
 #include "lint/source.h"
 #include "lint/stage.h"
@@ -23,9 +25,11 @@ LintOptions no_config() {
   return o;
 }
 
+// Findings of `rule` (its related notes are part of them).
 int count_rule(const LintResult& r, const std::string& rule) {
-  return static_cast<int>(std::count_if(r.diagnostics.begin(), r.diagnostics.end(),
-                                        [&](const Diagnostic& d) { return d.rule == rule; }));
+  int n = 0;
+  for (size_t i = 0; i < r.diagnostics.size(); ++i) n += !r.is_related(i) && r.diagnostics[i].rule == rule;
+  return n;
 }
 
 std::string dump(const LintResult& r) {
@@ -104,6 +108,70 @@ TEST(Driver, EveryErrorOfABrokenPairIsReported) {
   EXPECT_NE(r.diagnostics[0].message.find("'modl'"), std::string::npos);
 }
 
+TEST(Driver, SyntaxErrorSkipsTheTreeRulesWithANote) {
+  Linter l(no_config());
+  LintResult r = l.lint_pair(kMisc + "/syntax/pair.vert", kMisc + "/syntax/pair.frag");
+  EXPECT_GE(count_rule(r, "compile"), 1) << dump(r);
+  ASSERT_EQ(count_rule(r, "syntax"), 1) << dump(r);
+  auto note = std::find_if(r.diagnostics.begin(), r.diagnostics.end(), [](const Diagnostic& d) { return d.rule == "syntax"; });
+  EXPECT_EQ(note->severity, Severity::note);
+  EXPECT_EQ(note->file, kMisc + "/syntax/pair.frag");
+  EXPECT_EQ(note->line, 7);
+  EXPECT_EQ(note->column, 22);  // where the parser stopped
+  EXPECT_NE(note->message.find("unused-uniform"), std::string::npos) << note->message;
+  EXPECT_NE(note->message.find("interface-mismatch"), std::string::npos) << note->message;
+  // The vertex shader's tint is read only by the fragment shader, which could not be read
+  // whole: no verdict on it, rather than a false "unused".
+  EXPECT_EQ(count_rule(r, "unused-uniform"), 0) << dump(r);
+  // Alone, the note does not mention the pair rules.
+  LintResult alone = l.lint_file(kMisc + "/syntax/pair.frag");
+  ASSERT_EQ(count_rule(alone, "syntax"), 1) << dump(alone);
+  for (const auto& d : alone.diagnostics)
+    if (d.rule == "syntax") EXPECT_EQ(d.message.find("pair"), std::string::npos) << d.message;
+}
+
+TEST(Driver, RelatedLocationsAreNotesAfterTheirFinding) {
+  Linter l(no_config());
+  const std::string dir = std::string(LINT_TEST_SHADERS) + "/interface-mismatch";
+  LintResult r = l.lint_pair(dir + "/fires.vert", dir + "/fires.frag");
+  ASSERT_EQ(r.related_to.size(), r.diagnostics.size());
+  int notes = 0;
+  for (size_t i = 0; i < r.diagnostics.size(); ++i) {
+    if (!r.is_related(i)) continue;
+    ++notes;
+    const Diagnostic& parent = r.diagnostics[static_cast<size_t>(r.related_to[i])];
+    EXPECT_EQ(static_cast<size_t>(r.related_to[i]) + 1, i);  // right after it
+    EXPECT_EQ(r.diagnostics[i].severity, Severity::note);
+    EXPECT_EQ(r.diagnostics[i].rule, parent.rule);
+    EXPECT_EQ(r.diagnostics[i].file, dir + "/fires.vert");
+    EXPECT_EQ(parent.message.find(".vert:"), std::string::npos) << "no location inside the message: " << parent.message;
+  }
+  EXPECT_EQ(notes, 2) << dump(r);
+}
+
+TEST(Compiler, GlslangLogsWithAndWithoutColumns) {
+  StageUnit u;
+  u.path = "x.frag";
+  load_source_text("x.frag", "#version 330 core\nvoid main() { foo = 1; }\nfloat y =   bar;\n", {}, u.source);
+  u.scan = scan_source(u.source.text);
+  Diagnostics ds = parse_glslang_log(
+      "ERROR: shader:2: 'foo' : undeclared identifier \n"          // glslang 12: the token's column
+      "ERROR: shader:3:13: 'bar' : undeclared identifier \n"       // glslang 15 and later: its own
+      "WARNING: shader:3: '' : something   padded \n"
+      "ERROR: 2 compilation errors.  No code generated.\n",
+      u, "compile");
+  ASSERT_EQ(ds.size(), 3u);
+  EXPECT_EQ(ds[0].line, 2);
+  EXPECT_EQ(ds[0].column, 15);
+  EXPECT_EQ(ds[0].message, "'foo': undeclared identifier");
+  EXPECT_EQ(ds[1].line, 3);
+  EXPECT_EQ(ds[1].column, 13);
+  EXPECT_EQ(ds[1].message, "'bar': undeclared identifier");
+  EXPECT_EQ(ds[2].severity, Severity::warning);
+  EXPECT_EQ(ds[2].column, 0);
+  EXPECT_EQ(ds[2].message, "'': something padded");
+}
+
 TEST(Driver, IncludesMapFindingsToTheIncludedFile) {
   LintOptions o = no_config();
   o.include_dirs = {kMisc + "/include/lib"};
@@ -144,28 +212,49 @@ TEST(Source, IncludeLineMap) {
   EXPECT_EQ(m.line, 3);
 }
 
-TEST(Source, DeclarationScan) {
-  ScannedSource s = scan_source(
+TEST(Source, GlobalDeclarationsFromTheFrontEnd) {
+  const std::string text =
       "#version 330 core\n"
       "layout (location = 0) in vec3 aPos; // c\n"
       "flat out int id, other[2];\n"
       "uniform struct_t material;\n"
       "out Block { vec3 x; } blk;\n"
-      "vec3 f(in vec3 a) { return a; }\n");
+      "vec3 f(in vec3 a) { return a; }\n";
+  ScannedSource s = scan_source(text);
   EXPECT_EQ(s.version, 330);
   EXPECT_EQ(s.profile, "core");
-  ASSERT_EQ(s.declarations.size(), 5u);
-  EXPECT_EQ(s.declarations[0].name, "aPos");
-  EXPECT_EQ(s.declarations[0].line, 2);
-  EXPECT_EQ(s.declarations[0].column, 31);
-  EXPECT_EQ(s.declarations[1].name, "id");
-  EXPECT_EQ(s.declarations[1].qualifiers[0], "flat");
-  EXPECT_EQ(s.declarations[2].name, "other");
-  EXPECT_EQ(s.declarations[3].type, "struct_t");
-  EXPECT_TRUE(s.declarations[4].is_block);
-  EXPECT_EQ(s.declarations[4].name, "blk");
-  ASSERT_EQ(s.comments.size(), 1u);
-  EXPECT_EQ(s.comments[0].line, 2);
+  ASSERT_EQ(s.lexed.comments.size(), 1u);
+  EXPECT_EQ(s.lexed.comments[0].line, 2);
+  std::unique_ptr<SyntaxTree> tree = parse_glsl(s.lexed, ParseOptions{Stage::vertex});
+  EXPECT_TRUE(tree->complete);
+  const auto& g = tree->unit.globals;
+  ASSERT_EQ(g.size(), 5u);
+  EXPECT_EQ(g[0]->name, "aPos");
+  EXPECT_EQ(g[0]->loc.line, 2);
+  EXPECT_EQ(g[0]->loc.column, 31);
+  EXPECT_EQ(g[0]->qualifiers.storage, Storage::in);
+  EXPECT_EQ(g[0]->qualifiers.words[0], "layout(location=0)");
+  EXPECT_EQ(g[1]->name, "id");
+  EXPECT_EQ(g[1]->qualifiers.words[0], "flat");
+  EXPECT_EQ(g[1]->qualifiers.interpolation, Interpolation::flat);
+  EXPECT_EQ(g[2]->name, "other");
+  EXPECT_EQ(type_name(g[2]->type), "int[2]");
+  EXPECT_EQ(type_name(g[3]->type), "struct_t");  // an unknown type keeps its spelling
+  EXPECT_TRUE(g[4]->is_block());
+  EXPECT_EQ(g[4]->name, "blk");
+  EXPECT_EQ(g[4]->type.name, "Block");
+  ASSERT_EQ(tree->unit.functions.size(), 1u);
+  EXPECT_EQ(tree->unit.functions[0]->signature, "f(vec3)");
+}
+
+TEST(Source, CommentedOutIncludeIsAComment) {
+  SourceText s;
+  load_source_text(kMisc + "/include/main.frag",
+                   "#version 330 core\n/* #include \"nowhere.glsl\" */\n/*\n#include \"nowhere.glsl\"\n*/\n"
+                   "// #include \"nowhere.glsl\"\nvoid main() {}\n",
+                   {}, s);
+  EXPECT_TRUE(s.diagnostics.empty()) << (s.diagnostics.empty() ? "" : s.diagnostics[0].message);
+  EXPECT_EQ(s.origins.size(), 7u);
 }
 
 TEST(Suppress, NolintFormsAndCount) {

@@ -25,6 +25,44 @@ LintResult sample() {
   return r;
 }
 
+// A finding with a related location ("declared here") as its note.
+LintResult with_note() {
+  LintResult r;
+  r.files = 2;
+  r.paths = {"/repo/shaders/a.frag", "/repo/shaders/a.vert"};
+  r.diagnostics.push_back(Diagnostic{"/repo/shaders/a.frag", 2, 9, Severity::error, "interface-mismatch", "is vec4"});
+  r.diagnostics.push_back(Diagnostic{"/repo/shaders/a.vert", 3, 10, Severity::note, "interface-mismatch", "declared here"});
+  r.diagnostics.push_back(Diagnostic{"/repo/shaders/a.frag", 5, 1, Severity::note, "normal-matrix", "a note finding"});
+  r.related_to = {-1, 0, -1};
+  return r;
+}
+
+TEST(Formats, RelatedNotesBelongToTheirFinding) {
+  ReportOptions o;
+  o.root = "/repo";
+  json doc = json::parse(format_sarif(with_note(), o));
+  const json& results = doc["runs"][0]["results"];
+  ASSERT_EQ(results.size(), 2u);  // the related note is no result of its own
+  const json& rel = results[0]["relatedLocations"];
+  ASSERT_EQ(rel.size(), 1u);
+  EXPECT_EQ(rel[0]["id"], 0);
+  EXPECT_EQ(rel[0]["message"]["text"], "declared here");
+  EXPECT_EQ(rel[0]["physicalLocation"]["artifactLocation"]["uri"], "shaders/a.vert");
+  EXPECT_EQ(rel[0]["physicalLocation"]["region"]["startLine"], 3);
+  EXPECT_FALSE(results[1].contains("relatedLocations"));
+  json j = json::parse(format_json(with_note()));
+  ASSERT_EQ(j["diagnostics"].size(), 2u);
+  EXPECT_EQ(j["diagnostics"][0]["notes"][0]["line"], 3);
+  EXPECT_EQ(j["summary"]["notes"], 1);  // the normal-matrix note; the related one is part of its finding
+  EXPECT_EQ(format_summary(with_note()), "shadercheck lint: 1 error, 0 warnings, 1 note in 2 files");
+  std::map<std::string, std::string> sources;
+  std::string text = format_text(with_note(), sources);
+  EXPECT_NE(text.find("/repo/shaders/a.frag:2:9: error: is vec4 [interface-mismatch]\n/repo/shaders/a.vert:3:10: note: "
+                      "declared here [interface-mismatch]"),
+            std::string::npos)
+      << text;
+}
+
 TEST(Formats, ParseNames) {
   Format f;
   for (const char* n : {"text", "json", "sarif", "github", "junit"}) EXPECT_TRUE(parse_format(n, f)) << n;

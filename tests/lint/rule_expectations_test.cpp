@@ -1,14 +1,21 @@
-// Every rule's test shaders, with the findings they must produce written inline:
-//   code;  // EXPECT: rule-id[, rule-id...]     (in a case file: # EXPECT: ...)
+// Every rule's test shaders, with the findings they must produce written inline
+// (in a case file after '#'), clang-tidy CHECK-MESSAGES style:
+//   code;  // EXPECT: rule-id[, rule-id...]          a finding of the rule on this line
+//   code;  // EXPECT: warning@:18 float-equality "floating-point comparison with '=='"
+//   code;  // EXPECT: note@3:10 interface-mismatch "declared here", error@:9 interface-mismatch
+// An item is [severity][@[line]:column] rule-id ["message substring"]: the line is this
+// one when left out, absolute (12) or relative (+1, -2); what an item gives must match.
 // tests/lint/shaders/<rule-id>/ holds a firing input (fires.*) and a silent one
 // (silent*); a folder is linted the way the CLI lints it (same-stem pairs), case
-// files in it with --cases. The findings must match the expectations exactly: no
-// missing and no extra finding from any rule, so each file is clean for all the others.
+// files in it with --cases. The findings (related notes included) must match the
+// expectations exactly: no missing and no extra one from any rule, so each file is
+// clean for all the others.
 #include <dirent.h>
 
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -41,9 +48,47 @@ bool ends_with(const std::string& s, const std::string& x) {
   return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
 }
 
-// "file:line rule" for each expectation / finding, so a failure shows a readable diff.
-std::multiset<std::string> expectations(const std::string& dir) {
-  std::multiset<std::string> out;
+struct Expectation {
+  std::string key;       // "file:line rule", what every finding is matched on
+  std::string severity;  // "" = any
+  int column = 0;        // 0 = any
+  std::string message;   // a substring; "" = any
+  std::string text;      // as written, for failure messages
+};
+
+// Splits an EXPECT list at commas outside quotes.
+std::vector<std::string> split_items(const std::string& list) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : list) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+// Parses one item; false (with `error`) when it is malformed.
+bool parse_item(const std::string& file, int line, std::string item, Expectation& e, std::string& error) {
+  e.text = item;
+  std::smatch m;
+  static const std::regex form(R"(^(note|warning|error)?(@([+-]?[0-9]*):([0-9]+))?\s*([a-z0-9-]+)\s*(\"([^"]*)\")?$)");
+  if (!std::regex_match(item, m, form)) {
+    error = file + ":" + std::to_string(line) + ": malformed EXPECT item '" + item + "'";
+    return false;
+  }
+  e.severity = m[1];
+  int at = line;
+  std::string l = m[3];
+  if (!l.empty()) at = (l[0] == '+' || l[0] == '-') ? line + std::stoi(l) : std::stoi(l);
+  if (m[4].matched) e.column = std::stoi(m[4]);
+  e.message = m[7];
+  e.key = file + ":" + std::to_string(at) + " " + std::string(m[5]);
+  return true;
+}
+
+std::vector<Expectation> expectations(const std::string& dir, std::vector<std::string>& errors) {
+  std::vector<Expectation> out;
   for (const auto& f : list_dir(dir)) {
     std::string text;
     sc::read_text_file(dir + "/" + f, text);
@@ -52,16 +97,26 @@ std::multiset<std::string> expectations(const std::string& dir) {
     for (int n = 1; std::getline(in, line); ++n) {
       size_t p = line.find("EXPECT:");
       if (p == std::string::npos) continue;
+      // The list ends with its comment (a block comment's "*/").
       std::string list = line.substr(p + 7);
-      std::stringstream items(list);
-      std::string item;
-      while (std::getline(items, item, ',')) {
+      size_t close = list.find("*/");
+      if (close != std::string::npos) list.resize(close);
+      for (std::string item : split_items(list)) {
         item = sc::trim(item);
-        if (!item.empty()) out.insert(f + ":" + std::to_string(n) + " " + item);
+        if (item.empty()) continue;
+        Expectation e;
+        std::string error;
+        if (parse_item(f, n, item, e, error)) out.push_back(e);
+        else errors.push_back(error);
       }
     }
   }
   return out;
+}
+
+bool satisfies(const sc::Diagnostic& d, const Expectation& e) {
+  return (e.severity.empty() || e.severity == sc::severity_name(d.severity)) && (e.column == 0 || e.column == d.column) &&
+         (e.message.empty() || d.message.find(e.message) != std::string::npos);
 }
 
 sc::lint::LintResult lint_dir(const std::string& dir) {
@@ -84,26 +139,44 @@ TEST_P(RuleExpectations, FindingsMatchInlineExpectations) {
   bool has_silent = std::any_of(files.begin(), files.end(), [](const std::string& f) { return f.rfind("silent", 0) == 0; });
   EXPECT_TRUE(has_silent) << dir << " needs a silent* input on which " << id << " stays quiet";
 
-  std::multiset<std::string> expected = expectations(dir);
+  std::vector<std::string> errors;
+  std::vector<Expectation> expected = expectations(dir, errors);
+  for (const std::string& e : errors) ADD_FAILURE() << e;
   bool fires = std::any_of(expected.begin(), expected.end(),
-                           [&](const std::string& e) { return ends_with(e, " " + id); });
+                           [&](const Expectation& e) { return ends_with(e.key, " " + id); });
   EXPECT_TRUE(fires) << dir << " has no '// EXPECT: " << id << "' line";
 
   sc::lint::LintResult r = lint_dir(dir);
   EXPECT_FALSE(r.setup_error);
-  std::multiset<std::string> actual;
   std::string report;
+  std::vector<std::string> actual_keys;
   for (const auto& d : r.diagnostics) {
-    actual.insert(base_name(d.file) + ":" + std::to_string(d.line) + " " + d.rule);
+    actual_keys.push_back(base_name(d.file) + ":" + std::to_string(d.line) + " " + d.rule);
     report += sc::format(d) + "\n";
   }
-  std::vector<std::string> missing, extra;
-  std::set_difference(expected.begin(), expected.end(), actual.begin(), actual.end(), std::back_inserter(missing));
-  std::set_difference(actual.begin(), actual.end(), expected.begin(), expected.end(), std::back_inserter(extra));
-  std::string m, x;
-  for (auto& s : missing) m += "  " + s + "\n";
-  for (auto& s : extra) x += "  " + s + "\n";
-  EXPECT_TRUE(missing.empty() && extra.empty()) << "missing:\n" << m << "unexpected:\n" << x << "all findings:\n" << report;
+  // Match the most specific expectations first, so a plain one cannot take the finding a
+  // detailed one needs.
+  std::vector<const Expectation*> order;
+  for (const auto& e : expected) order.push_back(&e);
+  std::stable_sort(order.begin(), order.end(), [](const Expectation* a, const Expectation* b) {
+    auto details = [](const Expectation* e) { return !e->severity.empty() + (e->column > 0) + !e->message.empty(); };
+    return details(a) > details(b);
+  });
+  std::vector<bool> used(r.diagnostics.size(), false);
+  std::string missing, extra;
+  for (const Expectation* e : order) {
+    bool found = false, near = false;
+    for (size_t i = 0; i < r.diagnostics.size() && !found; ++i) {
+      if (used[i] || actual_keys[i] != e->key) continue;
+      near = true;
+      if (satisfies(r.diagnostics[i], *e)) used[i] = found = true;
+    }
+    if (!found) missing += "  " + e->key + " (" + e->text + ")" + (near ? ": column, severity or message differ" : "") + "\n";
+  }
+  for (size_t i = 0; i < r.diagnostics.size(); ++i)
+    if (!used[i]) extra += "  " + actual_keys[i] + "\n";
+  EXPECT_TRUE(missing.empty() && extra.empty()) << "missing:\n" << missing << "unexpected:\n" << extra
+                                                << "all findings:\n" << report;
   // Every finding of the rule under test has a column and a message.
   for (const auto& d : r.diagnostics)
     if (d.rule == id) {

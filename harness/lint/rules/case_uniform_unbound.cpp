@@ -3,6 +3,7 @@
 // a zero shininess that pow() turns into a flat highlight.
 #include <algorithm>
 
+#include "lint/ast_util.h"
 #include "lint/rules/binding_util.h"
 #include "lint/rules/rules.h"
 
@@ -31,13 +32,13 @@ class CaseUniformUnbound : public Rule {
       if (std::find(ctx.builtin_names.begin(), ctx.builtin_names.end(), base) != ctx.builtin_names.end()) continue;
       std::string top = top_level_name(u.name);
       const StageUnit* where = nullptr;
-      const Declaration* decl = nullptr;
+      const Symbol* decl = nullptr;
       for (const StageUnit* s : {ctx.fragment, ctx.vertex})
-        if (!decl && s)
-          if ((decl = find_declaration(s->scan, top, {"uniform"}))) where = s;
+        if (!decl && s && s->ast())
+          if ((decl = find_global(*s->ast(), top, {Storage::uniform}))) where = s;
       std::string msg = "uniform '" + u.name + "' is used but case " + ctx.case_file + " never binds it (it renders as zero)";
-      if (where) out.add(*where, decl->line, decl->column, msg);
-      else out.add_in_file(ctx.case_file, 0, 0, msg);
+      if (where) out.add(*where, decl->loc, msg, u.name);
+      else out.add_in_file(ctx.case_file, 0, 0, msg, u.name);
     }
   }
 };

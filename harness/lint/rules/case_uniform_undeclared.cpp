@@ -2,6 +2,7 @@
 // dropped because nothing uses it). The value goes nowhere, and the uniform the author
 // meant (often a near spelling) stays zero.
 #include "core/text_util.h"
+#include "lint/ast_util.h"
 #include "lint/rules/binding_util.h"
 #include "lint/rules/rules.h"
 
@@ -25,7 +26,7 @@ class CaseUniformUndeclared : public Rule {
       std::string top = top_level_name(v.name);
       bool declared = false;
       for (const StageUnit* u : {ctx.vertex, ctx.fragment})
-        if (u && find_declaration(u->scan, top, {"uniform"})) declared = true;
+        if (u && u->ast() && find_global(*u->ast(), top, {Storage::uniform})) declared = true;
       std::string msg;
       if (declared) {
         msg = "'" + v.name + "' is declared by the shaders but not used, so binding it does nothing";
@@ -34,7 +35,7 @@ class CaseUniformUndeclared : public Rule {
         std::string hint = closest_match(v.name, names);
         if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
       }
-      out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, msg);
+      out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, msg, v.name);
     }
   }
 };

@@ -24,7 +24,7 @@ class CaseValueType : public Rule {
       // A value bound to "weights[0]" by its element name takes one element.
       int size = u->name == v.name ? 1 : u->array_size;
       std::string why = value_fit_error(v, u->type, size);
-      if (!why.empty()) out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, "'" + v.name + "': " + why);
+      if (!why.empty()) out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, "'" + v.name + "': " + why, v.name);
     }
   }
 };

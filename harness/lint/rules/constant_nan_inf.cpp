@@ -1,6 +1,8 @@
-// constant-nan-inf: glslang folds constant expressions; a folded NaN or Inf is exact
-// evidence of undefined behaviour (1.0/0.0, pow(-2.0, 0.5), normalize(vec3(0)),
-// sqrt(-1.0), log(0.0)). The value a GPU produces for them differs between drivers.
+// constant-nan-inf: the front end folds constant expressions (in double precision); a
+// folded NaN or Inf is exact evidence of undefined behaviour (1.0/0.0, pow(-2.0, 0.5),
+// normalize(vec3(0)), sqrt(-1.0), log(0.0)). The value a GPU produces for them differs
+// between drivers. Reported where the outermost constant expression starts, once per
+// line; a reference to a const variable is not reported again (its initializer was).
 #include <cmath>
 #include <set>
 
@@ -9,8 +11,6 @@
 
 namespace sc::lint {
 namespace {
-
-using namespace glslang;
 
 class ConstantNanInf : public Rule {
  public:
@@ -23,30 +23,24 @@ class ConstantNanInf : public Rule {
            "do (an 8-bit target stores NaN as 0); compute a defined value instead.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
     std::set<int> lines;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      if (auto* a = n->getAsAggregate())
-        if (a->getOp() == EOpLinkerObjects) return false;
-      auto* c = n->getAsConstantUnion();
-      if (!c) return true;
-      const auto& arr = c->getConstArray();
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (!e.value) return true;
+      // The outermost constant only: what is below it is part of the same constant.
+      if (e.kind == ExprKind::name || !e.type.is_floating()) return false;
       bool nan = false, inf = false;
-      for (int i = 0; i < arr.size(); ++i) {
-        if (arr[i].getType() != EbtFloat && arr[i].getType() != EbtDouble) continue;
-        double v = arr[i].getDConst();
+      for (double v : e.value->v) {
         nan = nan || std::isnan(v);
         inf = inf || std::isinf(v);
       }
-      if (!nan && !inf) return true;
-      int line = c->getLoc().line;
-      if (!lines.insert(line).second) return true;  // one finding per line
-      out.add(unit, line, c->getLoc().column,
+      if ((!nan && !inf) || !lines.insert(e.begin.line).second) return false;  // one finding per line
+      out.add(unit, e.begin,
               std::string("constant expression folds to ") + (nan ? "NaN" : "infinity") +
                   ": undefined behaviour (division by zero, pow/sqrt/log of an invalid argument or "
                   "normalize of a zero vector)");
-      return true;
+      return false;
     });
   }
 };

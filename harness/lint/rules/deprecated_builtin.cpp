@@ -42,14 +42,14 @@ class DeprecatedBuiltin : public Rule {
     bool core = s.profile != "compatibility" && ((es && s.version >= 300) || (!es && s.version >= 140));
     if (s.version == 0) core = true;  // checked as 330 core (missing-version)
     if (!core) return;
-    for (const Token& t : s.tokens) {
-      if (t.kind != Token::Kind::identifier) continue;
+    for (const glsl::Token& t : s.tokens) {
+      if (t.kind != glsl::TokenKind::identifier) continue;
       for (const auto& r : kRemoved) {
         if (t.text != r.name) continue;
         const char* fix = unit.stage == Stage::vertex ? r.vertex_fix : r.fragment_fix;
         std::string msg = "'" + t.text + "' is not part of the core profile";
         if (*fix) msg += std::string(": ") + fix;
-        out.add(unit, t.line, t.column, msg);
+        out.add(unit, t.line, t.column, msg, t.text);
       }
     }
   }

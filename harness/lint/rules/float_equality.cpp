@@ -6,8 +6,6 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 class FloatEquality : public Rule {
  public:
   const char* id() const override { return "float-equality"; }
@@ -18,16 +16,18 @@ class FloatEquality : public Rule {
            "between drivers and precisions. Compare with a tolerance: abs(a - b) < 1e-5.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      auto* b = n->getAsBinaryNode();
-      if (!b || (b->getOp() != EOpEqual && b->getOp() != EOpNotEqual)) return true;
-      TBasicType t = b->getLeft()->getType().getBasicType();
-      if (t != EbtFloat && t != EbtDouble) return true;
-      const TSourceLoc& loc = b->getLoc();
-      out.add(unit, loc.line, loc.column,
-              std::string("floating-point comparison with '") + (b->getOp() == EOpEqual ? "==" : "!=") +
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    // The type an operand is compared as: after the implicit conversion (1 == x compares floats).
+    auto floating = [](const Expr* e) {
+      BaseType b = e->converted_to != BaseType::error ? e->converted_to : e->type.base;
+      return b == BaseType::float_ || b == BaseType::double_;
+    };
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (e.kind != ExprKind::binary || (e.op != Op::eq && e.op != Op::ne)) return true;
+      if (!floating(e.args[0]) && !floating(e.args[1])) return true;
+      out.add(unit, e.loc,
+              std::string("floating-point comparison with '") + op_text(e.op) +
                   "': exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5");
       return true;
     });

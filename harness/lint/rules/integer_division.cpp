@@ -1,6 +1,6 @@
-// integer-division: `1/2` is 0 in GLSL. glslang folds it (and the conversion to float)
-// before the AST exists, so literal divisions are found in the token stream; divisions
-// of integer variables whose result becomes a float are found in the AST.
+// integer-division: `1/2` is 0 in GLSL. Literal divisions are judged on the tokens (as
+// written, whatever the statement declares); divisions of integer values whose result
+// becomes a float (float(a / b), an int quotient assigned to a float) on the syntax tree.
 #include <cstdio>
 #include <cstdlib>
 
@@ -10,22 +10,20 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 std::string fmt_double(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
 
-bool is_int_literal(const Token& t, long long& value) {
-  if (t.kind != Token::Kind::number) return false;
+bool is_int_literal(const glsl::Token& t, long long& value) {
+  if (t.kind != glsl::TokenKind::number) return false;
   if (t.text.find_first_of(".eEfF") != std::string::npos && t.text.compare(0, 2, "0x") != 0) return false;
   value = std::strtoll(t.text.c_str(), nullptr, 0);
   return true;
 }
 
-bool starts_integer_statement(const std::vector<Token>& toks, size_t i) {
+bool starts_integer_statement(const std::vector<glsl::Token>& toks, size_t i) {
   // Walk back to the start of the statement and look at its type keyword.
   while (i > 0) {
     const std::string& x = toks[i - 1].text;
@@ -62,23 +60,19 @@ class IntegerDivision : public Rule {
                   ", not " + fmt_double(static_cast<double>(a) / b) +
                   "; write " + toks[i - 1].text + ".0/" + toks[i + 1].text + ".0");
     }
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>& parents) {
-      auto* b = n->getAsBinaryNode();
-      if (!b || b->getOp() != EOpDiv || parents.empty()) return true;
-      TBasicType t = b->getType().getBasicType();
-      if (t != EbtInt && t != EbtUint) return true;
-      TIntermNode* p = parents.back();
-      bool to_float = false;
-      if (auto* u = p->getAsUnaryNode())
-        to_float = u->getOp() == EOpConvIntToFloat || u->getOp() == EOpConvUintToFloat;
-      if (auto* a = p->getAsAggregate())
-        to_float = a->getType().getBasicType() == EbtFloat && a->getOp() >= EOpConstructGuardStart &&
-                   a->getOp() <= EOpConstructGuardEnd;
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>& parents) {
+      if (e.kind != ExprKind::binary || e.op != Op::div || !e.type.is_integer()) return true;
+      if (e.args[0]->kind == ExprKind::literal && e.args[1]->kind == ExprKind::literal) return true;  // the tokens' case
+      bool to_float = e.converted_to == BaseType::float_ || e.converted_to == BaseType::double_;
+      if (!parents.empty()) {
+        const Expr* p = parents.back();
+        to_float = to_float || (p->kind == ExprKind::call && p->call == CallKind::constructor && p->type.is_floating() &&
+                                !p->type.is_array());
+      }
       if (!to_float) return true;
-      const TSourceLoc& loc = b->getLoc();
-      out.add(unit, loc.line, loc.column,
+      out.add(unit, e.loc,
               "integer division converted to float: the fraction is lost before the conversion; "
               "divide as float, e.g. float(a) / float(b)");
       return true;

@@ -9,10 +9,8 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
-bool is_input(const Declaration& d) { return d.storage == "in" || d.storage == "varying"; }
-bool is_output(const Declaration& d) { return d.storage == "out" || d.storage == "varying"; }
+bool is_input(const Symbol& s) { return s.qualifiers.storage == Storage::in || s.qualifiers.storage == Storage::varying; }
+bool is_output(const Symbol& s) { return s.qualifiers.storage == Storage::out || s.qualifiers.storage == Storage::varying; }
 
 class InterfaceInputNotWritten : public Rule {
  public:
@@ -24,33 +22,36 @@ class InterfaceInputNotWritten : public Rule {
            "shader declares the output but never assigns it. The value is undefined (zero on llvmpipe). Inputs "
            "and outputs match by exact name: check the spelling and assign the output in the vertex main().";
   }
+  bool is_pair_rule() const override { return true; }
   void check_pair(const StageUnit& vs, const StageUnit& fs, Findings& out) const override {
-    GlobalUse vuse = global_use(vs.root()), fuse = global_use(fs.root());
+    const TranslationUnit &v = *vs.ast(), &f = *fs.ast();
+    GlobalUse vuse = global_use(v), fuse = global_use(f);
     std::vector<std::string> outputs;
-    for (const auto& d : vs.scan.declarations)
-      if (is_output(d) && !d.is_block) outputs.push_back(d.name);
-    for (const auto& d : fs.scan.declarations) {
-      if (is_input(d) && d.is_block && fuse.read.count(d.name)) {
+    for (const Symbol* o : v.globals)
+      if (is_output(*o) && !o->is_block()) outputs.push_back(o->name);
+    for (const Symbol* d : f.globals) {
+      if (!is_input(*d) || !fuse.read.count(d)) continue;  // inputs nobody reads are left alone (GL links them)
+      if (d->is_block()) {
         // Blocks match by block name; the instance names may differ (vs_out / fs_in).
-        bool found = false;
-        for (const auto& v : vs.scan.declarations) found = found || (is_output(v) && v.is_block && v.type == d.type);
-        if (!found)
-          out.add(fs, d.line, d.column,
-                  "fragment input block '" + d.type + "' has no vertex output block of that name");
+        if (!find_block(v, d->type.name, {Storage::out, Storage::varying}))
+          out.add(fs, d->loc, "fragment input block '" + d->type.name + "' has no vertex output block of that name",
+                  d->type.name);
         continue;
       }
-      if (!is_input(d) || d.is_block || !fuse.read.count(d.name)) continue;
-      const Declaration* vout = nullptr;
-      for (const auto& v : vs.scan.declarations)
-        if (is_output(v) && !v.is_block && v.name == d.name) vout = &v;
+      const Symbol* vout = find_global(v, d->name, {Storage::out, Storage::varying});
       if (!vout) {
-        std::string hint = closest_match(d.name, outputs);
-        out.add(fs, d.line, d.column,
-                "fragment input '" + d.name + "' is not written by the vertex shader (no vertex output has that "
-                "name" + (hint.empty() ? std::string(")") : "); did you mean '" + hint + "'?"));
-      } else if (!vuse.written.count(d.name)) {
-        out.add(vs, vout->line, vout->column,
-                "vertex output '" + d.name + "' is read by the fragment shader but the vertex shader never writes it");
+        std::string hint = closest_match(d->name, outputs);
+        out.add(fs, d->loc,
+                "fragment input '" + d->name + "' is not written by the vertex shader (no vertex output has that "
+                "name" + (hint.empty() ? std::string(")") : "); did you mean '" + hint + "'?"),
+                d->name);
+        if (const Symbol* near = hint.empty() ? nullptr : find_global(v, hint, {Storage::out, Storage::varying}))
+          out.note(vs, near->loc, "vertex output '" + hint + "' is declared here");
+      } else if (!vuse.writes(d->name)) {
+        out.add(vs, vout->loc,
+                "vertex output '" + d->name + "' is read by the fragment shader but the vertex shader never writes it",
+                d->name);
+        out.note(fs, d->loc, "the fragment shader's input '" + d->name + "' is declared here");
       }
     }
   }

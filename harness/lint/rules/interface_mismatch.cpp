@@ -1,40 +1,20 @@
 // interface-mismatch: a vertex output and the fragment input of the same name differ in
 // type or interpolation (flat / noperspective / smooth). glslang 12 catches type
 // differences at link time without a location, and misses interpolation entirely;
-// Mesa rejects both. Reported at the fragment declaration, naming the vertex one.
+// Mesa rejects both. Reported at the fragment declaration, with a note at the vertex one.
 #include "lint/ast_util.h"
 #include "lint/rules/rules.h"
 
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
-std::string type_text(const TType& t) {
-  std::string prefix;
-  switch (t.getBasicType()) {
-    case EbtDouble: prefix = "d"; break;
-    case EbtInt: prefix = "i"; break;
-    case EbtUint: prefix = "u"; break;
-    case EbtBool: prefix = "b"; break;
-    default: break;
-  }
-  std::string s;
-  if (t.isStruct()) s = t.getTypeName().c_str();
-  else if (t.isMatrix())
-    s = prefix + "mat" + std::to_string(t.getMatrixCols()) +
-        (t.getMatrixCols() == t.getMatrixRows() ? "" : "x" + std::to_string(t.getMatrixRows()));
-  else if (t.isVector()) s = prefix + "vec" + std::to_string(t.getVectorSize());
-  else s = TType::getBasicString(t.getBasicType());
-  if (t.isArray()) s += "[" + (t.isSizedArray() ? std::to_string(t.getOuterArraySize()) : std::string()) + "]";
-  return s;
-}
-
-std::string interpolation(const TQualifier& q) {
-  if (q.flat) return "flat";
-  if (q.nopersp) return "noperspective";
+const char* interpolation(const Qualifiers& q) {
+  if (q.interpolation == Interpolation::flat) return "flat";
+  if (q.interpolation == Interpolation::noperspective) return "noperspective";
   return "smooth";
 }
+
+bool is_input(const Symbol& s) { return s.qualifiers.storage == Storage::in || s.qualifiers.storage == Storage::varying; }
 
 class InterfaceMismatch : public Rule {
  public:
@@ -46,74 +26,66 @@ class InterfaceMismatch : public Rule {
            "interpolation qualifier (flat/noperspective/smooth). Mesa refuses to link such a pair; other "
            "drivers may accept it and interpolate garbage. Declare both sides identically.";
   }
+  bool is_pair_rule() const override { return true; }
   void check_pair(const StageUnit& vs, const StageUnit& fs, Findings& out) const override {
-    for (TIntermSymbol* fin : linker_objects(fs.root())) {
-      if (fin->getQualifier().storage != EvqVaryingIn) continue;
-      std::string name = symbol_name(fin);
-      if (fin->getType().getBasicType() == EbtBlock) {
-        check_block(vs, fs, fin, out);
+    const TranslationUnit &v = *vs.ast(), &f = *fs.ast();
+    for (const Symbol* fin : f.globals) {
+      if (!is_input(*fin)) continue;
+      if (fin->is_block()) {
+        check_block(vs, fs, *fin, out);
         continue;
       }
+      const std::string& name = fin->name;
       if (name.compare(0, 3, "gl_") == 0) continue;
-      const TIntermSymbol* vout = find_linker_object(vs.root(), name);
-      if (!vout || vout->getQualifier().storage != EvqVaryingOut) continue;
-      const Declaration* fd = find_declaration(fs.scan, name, {"in", "varying"});
-      const Declaration* vd = find_declaration(vs.scan, name, {"out", "varying"});
-      std::string where;
-      if (vd) {
-        Origin o = vs.source.origin(vd->line);
-        where = " (" + vs.source.files[o.file] + ":" + std::to_string(o.line) + ")";
-      }
-      std::string ft = type_text(fin->getType()), vt = type_text(vout->getType());
+      const Symbol* vout = find_global(v, name, {Storage::out, Storage::varying});
+      if (!vout) continue;
+      std::string ft = type_name(fin->type), vt = type_name(vout->type);
       if (ft != vt) {
-        out.add(fs, fd ? fd->line : 0, fd ? fd->column : 0,
-                "fragment input '" + name + "' is " + ft + " but the vertex output" + where + " is " + vt);
+        out.add(fs, fin->loc, "fragment input '" + name + "' is " + ft + " but the vertex output is " + vt, name);
+        out.note(vs, vout->loc, "the vertex output '" + name + "' is declared here as " + vt);
         continue;
       }
-      std::string fi = interpolation(fin->getQualifier()), vi = interpolation(vout->getQualifier());
-      if (fi != vi)
-        out.add(fs, fd ? fd->line : 0, fd ? fd->column : 0,
-                "fragment input '" + name + "' is " + fi + " but the vertex output" + where + " is " + vi +
-                    ": interpolation qualifiers must match");
+      std::string fi = interpolation(fin->qualifiers), vi = interpolation(vout->qualifiers);
+      if (fi != vi) {
+        out.add(fs, fin->loc,
+                "fragment input '" + name + "' is " + fi + " but the vertex output is " + vi +
+                    ": interpolation qualifiers must match",
+                name);
+        out.note(vs, vout->loc, "the vertex output '" + name + "' is declared here as " + vi);
+      }
     }
   }
 
  private:
   // Interface blocks match by block name, member by member, in order.
-  void check_block(const StageUnit& vs, const StageUnit& fs, TIntermSymbol* fin, Findings& out) const {
-    std::string block = fin->getType().getTypeName().c_str();
+  void check_block(const StageUnit& vs, const StageUnit& fs, const Symbol& fin, Findings& out) const {
+    const std::string& block = fin.type.name;
     if (block.compare(0, 3, "gl_") == 0) return;
-    const TIntermSymbol* vout = nullptr;
-    for (TIntermSymbol* v : linker_objects(vs.root()))
-      if (v->getQualifier().storage == EvqVaryingOut && v->getType().getBasicType() == EbtBlock &&
-          block == v->getType().getTypeName().c_str())
-        vout = v;
+    const Symbol* vout = find_block(*vs.ast(), block, {Storage::out, Storage::varying});
     if (!vout) return;  // a missing block is interface-input-not-written's
-    const Declaration* fd = nullptr;
-    for (const auto& d : fs.scan.declarations)
-      if (d.is_block && d.type == block && (d.storage == "in" || d.storage == "varying")) fd = &d;
-    const TTypeList* fm = fin->getType().getStruct();
-    const TTypeList* vm = vout->getType().getStruct();
+    const StructInfo* fm = fin.type.fields;
+    const StructInfo* vm = vout->type.fields;
     if (!fm || !vm) return;
     std::string problem;
-    if (fm->size() != vm->size()) {
-      problem = "has " + std::to_string(fm->size()) + " members but the vertex block has " + std::to_string(vm->size());
+    if (fm->fields.size() != vm->fields.size()) {
+      problem = "has " + std::to_string(fm->fields.size()) + " members but the vertex block has " +
+                std::to_string(vm->fields.size());
     } else {
-      for (size_t i = 0; i < fm->size() && problem.empty(); ++i) {
-        const TType& f = *(*fm)[i].type;
-        const TType& v = *(*vm)[i].type;
-        std::string fname = f.getFieldName().c_str(), vname = v.getFieldName().c_str();
-        if (fname != vname)
-          problem = "member " + std::to_string(i + 1) + " is '" + fname + "' but the vertex block's is '" + vname + "'";
-        else if (type_text(f) != type_text(v))
-          problem = "member '" + fname + "' is " + type_text(f) + " but the vertex block's is " + type_text(v);
-        else if (interpolation(f.getQualifier()) != interpolation(v.getQualifier()) ||
-                 interpolation(fin->getQualifier()) != interpolation(vout->getQualifier()))
-          problem = "member '" + fname + "' has a different interpolation qualifier than in the vertex block";
+      for (size_t i = 0; i < fm->fields.size() && problem.empty(); ++i) {
+        const Field& a = fm->fields[i];
+        const Field& b = vm->fields[i];
+        if (a.name != b.name)
+          problem = "member " + std::to_string(i + 1) + " is '" + a.name + "' but the vertex block's is '" + b.name + "'";
+        else if (type_name(a.type) != type_name(b.type))
+          problem = "member '" + a.name + "' is " + type_name(a.type) + " but the vertex block's is " + type_name(b.type);
+        else if (std::string(interpolation(a.qualifiers)) != interpolation(b.qualifiers) ||
+                 std::string(interpolation(fin.qualifiers)) != interpolation(vout->qualifiers))
+          problem = "member '" + a.name + "' has a different interpolation qualifier than in the vertex block";
       }
     }
-    if (!problem.empty())
-      out.add(fs, fd ? fd->line : 0, fd ? fd->column : 0, "fragment input block '" + block + "' " + problem);
+    if (problem.empty()) return;
+    out.add(fs, fin.loc, "fragment input block '" + block + "' " + problem, block);
+    out.note(vs, vout->loc, "the vertex output block '" + block + "' is declared here");
   }
 };
 

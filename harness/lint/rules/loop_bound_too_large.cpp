@@ -2,14 +2,13 @@
 // iterations (a correct 100000-iteration loop returns after 65535), so a constant
 // bound above that gives different images on llvmpipe and on a GPU.
 #include <cmath>
+#include <cstdio>
 
 #include "lint/ast_util.h"
 #include "lint/rules/rules.h"
 
 namespace sc::lint {
 namespace {
-
-using namespace glslang;
 
 constexpr double kLlvmpipeLimit = 65535;
 
@@ -23,37 +22,35 @@ class LoopBoundTooLarge : public Rule {
            "differs from a GPU's. Keep loop bounds at or below 65535.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      auto* loop = n->getAsLoopNode();
-      if (!loop || !loop->getTest()) return true;
-      auto* cmp = loop->getTest()->getAsBinaryNode();
-      if (!cmp) return true;
-      switch (cmp->getOp()) {
-        case EOpLessThan: case EOpLessThanEqual: case EOpGreaterThan: case EOpGreaterThanEqual: case EOpNotEqual:
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    walk_stmts(*ast, [&](const Stmt& loop) {
+      if (loop.kind != StmtKind::for_ && loop.kind != StmtKind::while_ && loop.kind != StmtKind::do_) return true;
+      const Expr* cmp = loop.expr;
+      if (!cmp || cmp->kind != ExprKind::binary) return true;
+      switch (cmp->op) {
+        case Op::lt: case Op::le: case Op::gt: case Op::ge: case Op::ne:
           break;
         default:
           return true;
       }
       double bound;
-      if (!constant_value(cmp->getRight(), bound) && !constant_value(cmp->getLeft(), bound)) return true;
+      if (!constant_value(cmp->args[1], bound) && !constant_value(cmp->args[0], bound)) return true;
       // The step: ++/-- is 1, += c / -= c is c; anything else (*=, a variable) is not judged.
       double step = 1;
-      if (TIntermTyped* term = loop->getTerminal()) {
-        if (auto* b = term->getAsBinaryNode()) {
-          if ((b->getOp() != EOpAddAssign && b->getOp() != EOpSubAssign) || !constant_value(b->getRight(), step))
+      if (const Expr* term = loop.step) {
+        if (term->kind == ExprKind::assign) {
+          if ((term->op != Op::add_assign && term->op != Op::sub_assign) || !constant_value(term->args[1], step))
             return true;
-        } else if (!term->getAsUnaryNode()) {
+        } else if (term->kind != ExprKind::unary && term->kind != ExprKind::postfix) {
           return true;
         }
       }
       step = std::fabs(step);
       if (step == 0 || std::fabs(bound) / step <= kLlvmpipeLimit) return true;
-      const TSourceLoc& loc = loop->getLoc();
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.0f", std::fabs(bound) / step);
-      out.add(unit, loc.line, token_column(unit, loc.line, loc.column, "for"),
+      out.add(unit, loop.loc,
               std::string("loop may run ") + buf + " iterations: llvmpipe silently stops after 65535, so the "
                   "result differs from a GPU's");
       return true;

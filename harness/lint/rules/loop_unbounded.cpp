@@ -6,8 +6,6 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 class LoopUnbounded : public Rule {
  public:
   const char* id() const override { return "loop-unbounded"; }
@@ -18,24 +16,20 @@ class LoopUnbounded : public Rule {
            "and real GPUs hang until the driver resets. Give the loop a bound.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      auto* loop = n->getAsLoopNode();
-      if (!loop) return true;
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    walk_stmts(*ast, [&](const Stmt& loop) {
+      if (loop.kind != StmtKind::for_ && loop.kind != StmtKind::while_ && loop.kind != StmtKind::do_) return true;
       double v = 0;
-      TIntermTyped* test = loop->getTest();
-      bool forever = !test || (constant_value(test, v) && v != 0);
+      bool forever = !loop.expr || (constant_value(loop.expr, v) && v != 0);
       if (!forever) return true;
-      bool exits = any_node(loop->getBody(), [](TIntermNode* c) {
-        auto* br = c->getAsBranchNode();
-        return br && (br->getFlowOp() == EOpBreak || br->getFlowOp() == EOpReturn || br->getFlowOp() == EOpKill);
+      bool exits = false;
+      walk_stmts(loop.body, [&](const Stmt& s) {
+        exits = exits || s.kind == StmtKind::break_ || s.kind == StmtKind::return_ || s.kind == StmtKind::discard;
+        return !exits;
       });
       if (exits) return true;
-      const TSourceLoc& loc = loop->getLoc();
-      int col = token_column(unit, loc.line, loc.column, loop->testFirst() ? (test ? "while" : "for") : "do");
-      if (col == loc.column) col = token_column(unit, loc.line, loc.column, "while");
-      out.add(unit, loc.line, col,
+      out.add(unit, loop.loc,
               "loop has no bound and nothing breaks out of it: llvmpipe stops after 65535 iterations, GPUs hang");
       return true;
     });

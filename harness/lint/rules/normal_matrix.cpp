@@ -11,24 +11,20 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
-bool names_normal(TIntermNode* n) {
-  return any_node(n, [](TIntermNode* c) {
-    auto* s = c->getAsSymbolNode();
-    if (!s) return false;
-    std::string name = symbol_name(s);
+bool names_normal(const Expr* e) {
+  return any_expr(e, [](const Expr& c) {
+    if (c.kind != ExprKind::name) return false;
+    std::string name = c.text;
     std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
     return name.find("normal") != std::string::npos;
   });
 }
 
-bool inverts(TIntermNode* n) {
-  return any_node(n, [](TIntermNode* c) {
-    auto* u = c->getAsUnaryNode();
-    return u && (u->getOp() == EOpMatrixInverse || u->getOp() == EOpTranspose);
-  });
+bool inverts(const Expr* e) {
+  return any_expr(e, [](const Expr& c) { return is_builtin_call(c, "inverse") || is_builtin_call(c, "transpose"); });
 }
+
+bool is_mat4(const Type& t) { return t.is_matrix() && t.cols == 4; }
 
 class NormalMatrix : public Rule {
  public:
@@ -43,33 +39,31 @@ class NormalMatrix : public Rule {
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
     if (unit.stage != Stage::vertex) return;
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>& parents) {
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>& parents) {
       // vec3(model * vec4(aNormal, 0.0)): the same mistake written with a vec4.
-      if (auto* b = n->getAsBinaryNode()) {
-        auto* ctor = b->getRight()->getAsAggregate();
+      if (e.kind == ExprKind::binary) {
+        const Expr *m = e.args[0], *v = e.args[1];
         double w = 1;
-        if (b->getOp() == EOpMatrixTimesVector && b->getLeft()->getType().isMatrix() &&
-            b->getLeft()->getType().getMatrixCols() == 4 && !inverts(b->getLeft()) && ctor &&
-            ctor->getOp() == EOpConstructVec4 && ctor->getSequence().size() == 2 &&
-            names_normal(ctor->getSequence()[0]) && constant_value(ctor->getSequence()[1], w) && w == 0) {
-          const TSourceLoc& loc = b->getLoc();
-          out.add(unit, loc.line, loc.column,
+        if (e.op == Op::mul && is_mat4(m->type) && v->type.is_vector() && !inverts(m) && v->kind == ExprKind::call &&
+            v->call == CallKind::constructor && v->type.rows == 4 && v->args.size() == 2 && names_normal(v->args[0]) &&
+            constant_value(v->args[1], w) && w == 0)
+          out.add(unit, e.loc,
                   "normal transformed by the model matrix: wrong under non-uniform scale; use "
                   "mat3(transpose(inverse(model))) or a normal-matrix uniform");
-        }
         return true;
       }
-      auto* a = n->getAsAggregate();
-      if (!a || a->getOp() != EOpConstructMat3x3 || a->getSequence().size() != 1 || parents.empty()) return true;
-      auto* arg = a->getSequence()[0]->getAsTyped();
-      if (!arg || !arg->getType().isMatrix() || arg->getType().getMatrixCols() != 4 || inverts(arg)) return true;
-      auto* use = parents.back()->getAsBinaryNode();
-      if (!use || use->getOp() != EOpMatrixTimesVector || use->getLeft() != a || !names_normal(use->getRight()))
+      if (e.kind != ExprKind::call || e.call != CallKind::constructor || !e.type.is_matrix() || e.type.cols != 3 ||
+          e.type.rows != 3 || e.args.size() != 1 || parents.empty())
         return true;
-      const TSourceLoc& loc = a->getLoc();
-      out.add(unit, loc.line, token_column(unit, loc.line, loc.column, "mat3"),
+      const Expr* arg = e.args[0];
+      if (!is_mat4(arg->type) || inverts(arg)) return true;
+      const Expr* use = parents.back();
+      if (use->kind != ExprKind::binary || use->op != Op::mul || use->args[0] != &e || !use->args[1]->type.is_vector() ||
+          !names_normal(use->args[1]))
+        return true;
+      out.add(unit, e.loc,
               "normal transformed by mat3(model): wrong under non-uniform scale; use "
               "mat3(transpose(inverse(model))) or a normal-matrix uniform");
       return true;

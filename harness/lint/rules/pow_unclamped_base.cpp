@@ -10,100 +10,76 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 class NonNegative {
  public:
-  explicit NonNegative(TIntermNode* root) : defs_(local_definitions(root)) {}
+  explicit NonNegative(const TranslationUnit& unit) : defs_(local_definitions(unit)) {}
 
-  // True when `n` is provably >= 0 (a small set of shapes, see docs/LINT.md).
-  bool proven(TIntermNode* n, int depth = 0) const {
-    if (!n || depth > 8) return false;
-    if (auto* c = n->getAsConstantUnion()) {
-      const auto& arr = c->getConstArray();
-      for (int i = 0; i < arr.size(); ++i) {
-        double v;
-        switch (arr[i].getType()) {
-          case EbtFloat: case EbtDouble: v = arr[i].getDConst(); break;
-          case EbtInt: v = arr[i].getIConst(); break;
-          case EbtUint: v = 0; break;
-          default: return false;
-        }
+  // True when `e` is provably >= 0 (a small set of shapes, see docs/LINT.md).
+  bool proven(const Expr* e, int depth = 0) const {
+    if (!e || depth > 8) return false;
+    if (e->value) {
+      for (double v : e->value->v)
         if (!(v >= 0)) return false;
-      }
       return true;
     }
-    if (auto* s = n->getAsSymbolNode()) {
-      if (s->getQualifier().storage != EvqTemporary) return false;
-      auto it = defs_.find(s->getId());
-      if (it == defs_.end() || it->second.empty()) return false;
-      for (TIntermTyped* e : it->second)
-        if (!proven(e, depth + 1)) return false;
-      return true;
-    }
-    if (auto* a = n->getAsAggregate()) {
-      auto& seq = a->getSequence();
-      switch (a->getOp()) {
-        case EOpMax:
-          for (TIntermNode* arg : seq)
-            if (proven(arg, depth + 1)) return true;
-          return false;
-        case EOpClamp:
-          return seq.size() == 3 && proven(seq[1], depth + 1);
-        case EOpSmoothStep:
-        case EOpDistance:
-          return true;
-        case EOpTexture:
-        case EOpTextureLod:
-          // Colour textures (the gamma-correction case) hold values in [0, 1]; a float
-          // texture with negative texels is the exception this rule lets through.
-          return true;
-        case EOpDot: {
-          // dot(v, v) is a squared length.
-          auto* a0 = seq.size() == 2 ? seq[0]->getAsSymbolNode() : nullptr;
-          auto* a1 = seq.size() == 2 ? seq[1]->getAsSymbolNode() : nullptr;
-          return a0 && a1 && a0->getId() == a1->getId();
-        }
-        case EOpMin:
-        case EOpMix: {
-          for (TIntermNode* arg : seq)
-            if (!proven(arg, depth + 1)) return false;
-          return true;
-        }
-        default:
-          if (a->getOp() >= EOpConstructGuardStart && a->getOp() <= EOpConstructGuardEnd) {
-            for (TIntermNode* arg : seq)
-              if (!proven(arg, depth + 1)) return false;
-            return !seq.empty();
-          }
-          return false;
+    switch (e->kind) {
+      case ExprKind::name: {
+        const Symbol* s = e->symbol;
+        if (!s || s->kind != SymbolKind::local) return false;
+        auto it = defs_.find(s->id);
+        if (it == defs_.end() || it->second.empty()) return false;
+        for (const Expr* d : it->second)
+          if (!proven(d, depth + 1)) return false;
+        return true;
       }
+      case ExprKind::call:
+        if (e->call == CallKind::constructor) return !e->args.empty() && all(e->args, depth);
+        if (e->call == CallKind::builtin) return builtin(*e, depth);
+        return false;
+      case ExprKind::binary:
+        if (e->op == Op::add || e->op == Op::mul || e->op == Op::div)
+          return proven(e->args[0], depth + 1) && proven(e->args[1], depth + 1);
+        return false;
+      case ExprKind::swizzle:
+      case ExprKind::index:
+        return proven(e->args[0], depth + 1);
+      default:
+        return false;
     }
-    if (auto* u = n->getAsUnaryNode()) {
-      switch (u->getOp()) {
-        case EOpAbs: case EOpLength: case EOpExp: case EOpExp2: case EOpSqrt: case EOpInverseSqrt:
-          return true;
-        case EOpConvIntToFloat: case EOpConvUintToFloat:
-          return proven(u->getOperand(), depth + 1);
-        default:
-          return false;
-      }
-    }
-    if (auto* b = n->getAsBinaryNode()) {
-      switch (b->getOp()) {
-        case EOpAdd: case EOpMul: case EOpDiv: case EOpVectorTimesScalar: case EOpMatrixTimesScalar:
-          return proven(b->getLeft(), depth + 1) && proven(b->getRight(), depth + 1);
-        case EOpVectorSwizzle: case EOpIndexDirect: case EOpIndexIndirect:
-          return proven(b->getLeft(), depth + 1);
-        default:
-          return false;
-      }
-    }
-    return false;
   }
 
  private:
-  std::map<long long, std::vector<TIntermTyped*>> defs_;
+  bool all(const std::vector<Expr*>& args, int depth) const {
+    for (const Expr* a : args)
+      if (!proven(a, depth + 1)) return false;
+    return true;
+  }
+
+  bool builtin(const Expr& e, int depth) const {
+    const std::string& f = e.text;
+    const auto& a = e.args;
+    if (f == "max") {
+      for (const Expr* x : a)
+        if (proven(x, depth + 1)) return true;
+      return false;
+    }
+    if (f == "clamp") return a.size() == 3 && proven(a[1], depth + 1);
+    if (f == "min" || f == "mix") return all(a, depth);
+    // dot(v, v) is a squared length.
+    if (f == "dot")
+      return a.size() == 2 && a[0]->kind == ExprKind::name && a[1]->kind == ExprKind::name && a[0]->symbol &&
+             a[0]->symbol == a[1]->symbol;
+    // Colour textures (the gamma-correction case) hold values in [0, 1]; a float texture
+    // with negative texels is the exception this rule lets through.
+    static const char* const always[] = {"abs", "length", "distance", "exp", "exp2", "sqrt", "inversesqrt",
+                                         "smoothstep", "texture", "textureLod", "texture2D", "texture2DLod",
+                                         "texture3D", "textureCube"};
+    for (const char* n : always)
+      if (f == n) return true;
+    return false;
+  }
+
+  std::map<int, std::vector<const Expr*>> defs_;
 };
 
 class PowUnclampedBase : public Rule {
@@ -117,16 +93,15 @@ class PowUnclampedBase : public Rule {
            "pow(max(dot(viewDir, reflectDir), 0.0), shininess).";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    NonNegative nonneg(root);
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      auto* a = n->getAsAggregate();
-      if (!a || a->getOp() != EOpPow || a->getSequence().size() != 2) return true;
-      TIntermNode* base = a->getSequence()[0];
-      if (nonneg.proven(base)) return true;
-      const TSourceLoc& loc = a->getLoc();
-      out.add(unit, loc.line, token_column(unit, loc.line, loc.column, "pow"),
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    NonNegative nonneg(*ast);
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      // A pow() that folds to a constant is constant-nan-inf's when it is NaN.
+      if (!is_builtin_call(e, "pow") || e.args.size() != 2 || e.value) return true;
+      const Expr* base = e.args[0];
+      if (base->type.is_error() || nonneg.proven(base)) return true;  // an unknown base proves nothing either way
+      out.add(unit, e.loc,
               "pow() base may be negative (the result is undefined for x < 0); clamp it, e.g. pow(max(x, 0.0), y)");
       return true;
     });

@@ -3,8 +3,8 @@
 // ignores control flow. This check follows evaluation order through each function
 // (right side of an assignment before its target, loop bodies in order) and treats
 // any write on any path before the read as enough, so it misses some cases but does
-// not flag `float x; if (c) x = 1.0; else x = 2.0; use(x);`.
-#include <map>
+// not flag `float x; if (c) x = 1.0; else x = 2.0; use(x);`. An out argument of a
+// user function or a built-in (modf's second) is a write.
 #include <set>
 
 #include "lint/ast_util.h"
@@ -13,117 +13,121 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 class Walker {
  public:
-  Walker(const StageUnit& unit, Findings& out, const std::map<std::string, std::vector<bool>>& out_params)
-      : unit_(unit), out_(out), out_params_(out_params) {}
+  Walker(const StageUnit& unit, const TranslationUnit& ast, Findings& out) : unit_(unit), ast_(ast), out_(out) {}
 
-  void tracked_params(TIntermAggregate* fn) {
-    auto& seq = fn->getSequence();
-    if (seq.empty()) return;
-    if (auto* params = seq[0]->getAsAggregate())
-      for (TIntermNode* p : params->getSequence())
-        if (auto* s = p->getAsSymbolNode())
-          if (s->getQualifier().storage == EvqOut) out_params_ids_.insert(s->getId());
-  }
-
-  void visit(TIntermNode* n) {
-    if (!n) return;
-    if (auto* s = n->getAsSymbolNode()) { read(s); return; }
-    if (auto* b = n->getAsBinaryNode()) {
-      if (is_assignment(b->getOp())) {
-        visit(b->getRight());
-        if (b->getOp() != EOpAssign) visit_lvalue(b->getLeft(), true);
-        else visit_lvalue(b->getLeft(), false);
-        return;
-      }
-      visit(b->getLeft());
-      visit(b->getRight());
-      return;
-    }
-    if (auto* u = n->getAsUnaryNode()) {
-      TOperator op = u->getOp();
-      if (op == EOpPostIncrement || op == EOpPostDecrement || op == EOpPreIncrement || op == EOpPreDecrement) {
-        visit_lvalue(u->getOperand(), true);
-        return;
-      }
-      visit(u->getOperand());
-      return;
-    }
-    if (auto* a = n->getAsAggregate()) {
-      auto& args = a->getSequence();
-      const std::vector<bool>* outs = nullptr;
-      if (a->getOp() == EOpFunctionCall) {
-        auto it = out_params_.find(a->getName().c_str());
-        if (it != out_params_.end()) outs = &it->second;
-      }
-      for (size_t i = 0; i < args.size(); ++i) {
-        if (outs && i < outs->size() && (*outs)[i]) visit_lvalue(args[i], false);
-        else visit(args[i]);
-      }
-      return;
-    }
-    if (auto* s = n->getAsSelectionNode()) {
-      visit(s->getCondition());
-      visit(s->getTrueBlock());
-      visit(s->getFalseBlock());
-      return;
-    }
-    if (auto* l = n->getAsLoopNode()) {
-      if (l->testFirst()) visit(l->getTest());
-      visit(l->getBody());
-      visit(l->getTerminal());
-      if (!l->testFirst()) visit(l->getTest());
-      return;
-    }
-    if (auto* br = n->getAsBranchNode()) { visit(br->getExpression()); return; }
-    if (auto* sw = n->getAsSwitchNode()) {
-      visit(sw->getCondition());
-      visit(sw->getBody());
-      return;
-    }
+  void function(const FunctionDecl& f) {
+    for (const Symbol* p : f.params)
+      if (p->qualifiers.storage == Storage::out) out_params_.insert(p->id);
+    stmt(f.body);
   }
 
  private:
-  bool tracked(TIntermSymbol* s) const {
-    return s->getQualifier().storage == EvqTemporary || out_params_ids_.count(s->getId());
+  void stmt(const Stmt* s) {
+    if (!s) return;
+    switch (s->kind) {
+      case StmtKind::declaration:
+        for (const VarInit& v : s->vars)
+          if (v.init) {
+            expr(v.init);
+            written_.insert(v.symbol->id);
+          }
+        return;
+      case StmtKind::while_:
+        if (s->init) stmt(s->init);
+        else expr(s->expr);
+        stmt(s->body);
+        return;
+      case StmtKind::do_:
+        stmt(s->body);
+        expr(s->expr);
+        return;
+      case StmtKind::for_:
+        stmt(s->init);
+        expr(s->expr);
+        stmt(s->body);
+        expr(s->step);
+        return;
+      default:
+        expr(s->expr);
+        stmt(s->body);
+        stmt(s->else_);
+        for (const Stmt* c : s->stmts) stmt(c);
+        return;
+    }
   }
 
-  void read(TIntermSymbol* s) {
-    if (!tracked(s) || written_.count(s->getId()) || reported_.count(s->getId())) return;
-    reported_.insert(s->getId());
-    const TSourceLoc& loc = s->getLoc();
-    std::string name = symbol_name(s);
-    out_.add(unit_, loc.line, token_column(unit_, loc.line, loc.column, name),
-             "'" + name + "' is read before anything is written to it: its value is undefined");
+  void expr(const Expr* e) {
+    if (!e) return;
+    switch (e->kind) {
+      case ExprKind::name:
+        read(*e);
+        return;
+      case ExprKind::assign:
+        expr(e->args[1]);
+        lvalue(e->args[0], e->op != Op::assign);
+        return;
+      case ExprKind::unary:
+      case ExprKind::postfix:
+        if (is_increment(e->op)) lvalue(e->args[0], true);
+        else expr(e->args[0]);
+        return;
+      case ExprKind::call: {
+        if (e->call == CallKind::method) return;  // a.length() reads no element
+        std::vector<bool> writes = written_arguments(ast_, *e);
+        for (size_t i = 0; i < e->args.size(); ++i) {
+          if (writes[i]) lvalue(e->args[i], false);
+          else expr(e->args[i]);
+        }
+        return;
+      }
+      default:
+        for (const Expr* a : e->args) expr(a);
+        return;
+    }
+  }
+
+  bool tracked(const Symbol* s) const {
+    return s && (s->kind == SymbolKind::local || out_params_.count(s->id));
+  }
+
+  void read(const Expr& name) {
+    const Symbol* s = name.symbol;
+    if (!tracked(s) || written_.count(s->id) || reported_.count(s->id)) return;
+    reported_.insert(s->id);
+    out_.add(unit_, name.loc, "'" + s->name + "' is read before anything is written to it: its value is undefined",
+             s->name);
   }
 
   // An assignment target: index expressions inside it are reads; the variable itself
   // is read too for compound assignments and ++/--, then counts as written (a write to
   // one component or member counts, to stay quiet about partial initialisation).
-  void visit_lvalue(TIntermNode* n, bool also_read) {
-    if (auto* s = n->getAsSymbolNode()) {
-      if (also_read) read(s);
-      written_.insert(s->getId());
-      return;
-    }
-    if (auto* b = n->getAsBinaryNode()) {
-      if (b->getOp() == EOpIndexIndirect) visit(b->getRight());
-      if (b->getOp() == EOpIndexDirect || b->getOp() == EOpIndexIndirect || b->getOp() == EOpIndexDirectStruct ||
-          b->getOp() == EOpVectorSwizzle) {
-        visit_lvalue(b->getLeft(), also_read);
+  void lvalue(const Expr* e, bool also_read) {
+    if (!e) return;
+    switch (e->kind) {
+      case ExprKind::name:
+        if (also_read) read(*e);
+        if (e->symbol) written_.insert(e->symbol->id);
         return;
-      }
+      case ExprKind::index:
+        expr(e->args[1]);
+        lvalue(e->args[0], also_read);
+        return;
+      case ExprKind::member:
+      case ExprKind::swizzle:
+        lvalue(e->args[0], also_read);
+        return;
+      default:
+        expr(e);
+        return;
     }
-    visit(n);
   }
 
   const StageUnit& unit_;
+  const TranslationUnit& ast_;
   Findings& out_;
-  const std::map<std::string, std::vector<bool>>& out_params_;
-  std::set<long long> written_, reported_, out_params_ids_;
+  std::set<int> written_, reported_, out_params_;
 };
 
 class ReadBeforeWrite : public Rule {
@@ -136,14 +140,9 @@ class ReadBeforeWrite : public Rule {
            "driver and garbage on another). Initialise it where it is declared.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    std::map<std::string, std::vector<bool>> out_params = out_parameters(root);
-    for (TIntermAggregate* fn : function_definitions(root)) {
-      Walker w(unit, out, out_params);
-      w.tracked_params(fn);
-      w.visit(function_body(fn));
-    }
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    for (const FunctionDecl* f : function_definitions(*ast)) Walker(unit, *ast, out).function(*f);
   }
 };
 

@@ -12,29 +12,29 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
 }
 
-// The name an operand reads: a variable, or a struct member ("light.position").
-std::string operand_name(TIntermNode* n) {
-  if (auto* s = n->getAsSymbolNode()) return symbol_name(s);
-  if (auto* b = n->getAsBinaryNode()) {
-    if (b->getOp() == EOpIndexDirectStruct) {
-      const TTypeList* members = b->getLeft()->getType().getStruct();
-      double idx;
-      if (members && constant_value(b->getRight(), idx) && idx >= 0 && idx < members->size())
-        return operand_name(b->getLeft()) + "." + (*members)[static_cast<size_t>(idx)].type->getFieldName().c_str();
-    }
-    if (b->getOp() == EOpVectorSwizzle || b->getOp() == EOpIndexDirect) return operand_name(b->getLeft());
+// The name an operand reads: a variable, or a struct member ("light.position"), through
+// swizzles, indexing, unary operators and one-argument calls (vec3(lightPos), normalize(x)).
+std::string operand_name(const Expr* e) {
+  if (!e) return "";
+  switch (e->kind) {
+    case ExprKind::name:
+      return e->text;
+    case ExprKind::member:
+      return operand_name(e->args[0]) + "." + e->text;
+    case ExprKind::swizzle:
+    case ExprKind::index:
+    case ExprKind::unary:
+      return operand_name(e->args[0]);
+    case ExprKind::call:
+      return e->args.size() == 1 ? operand_name(e->args[0]) : "";
+    default:
+      return "";
   }
-  if (auto* u = n->getAsUnaryNode()) return operand_name(u->getOperand());  // vec3(lightPos) etc.
-  if (auto* a = n->getAsAggregate())
-    if (a->getSequence().size() == 1) return operand_name(a->getSequence()[0]);
-  return "";
 }
 
 class ReflectLightDirection : public Rule {
@@ -48,45 +48,42 @@ class ReflectLightDirection : public Rule {
            "without the minus the highlight appears on the wrong side.";
   }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    auto defs = local_definitions(root);
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    auto defs = local_definitions(*ast);
     // normalize(L - P) or L - P, with L naming a light and P something else.
-    auto frag_to_light = [&](TIntermNode* e) {
-      if (auto* u = e->getAsUnaryNode())
-        if (u->getOp() == EOpNormalize) e = u->getOperand();
+    auto frag_to_light = [&](const Expr* e) {
+      if (is_builtin_call(*e, "normalize") && e->args.size() == 1) e = e->args[0];
       // A directional light: lightDir = normalize(-light.direction), the negation of a
       // uniform (not of a local such as -lightDir, which is the correct incident vector).
-      if (auto* u = e->getAsUnaryNode()) {
-        if (u->getOp() != EOpNegative) return false;
-        TIntermSymbol* base = base_symbol(u->getOperand());
-        return base && base->getQualifier().storage == EvqUniform &&
-               lower(operand_name(u->getOperand())).find("light") != std::string::npos;
+      if (e->kind == ExprKind::unary) {
+        if (e->op != Op::neg) return false;
+        const Symbol* base = base_symbol(e->args[0]);
+        return base && base->qualifiers.storage == Storage::uniform &&
+               lower(operand_name(e->args[0])).find("light") != std::string::npos;
       }
-      auto* b = e->getAsBinaryNode();
-      if (!b || b->getOp() != EOpSub) return false;
-      std::string l = lower(operand_name(b->getLeft())), r = lower(operand_name(b->getRight()));
+      if (e->kind != ExprKind::binary || e->op != Op::sub) return false;
+      std::string l = lower(operand_name(e->args[0])), r = lower(operand_name(e->args[1]));
       return l.find("light") != std::string::npos && r.find("light") == std::string::npos && !r.empty();
     };
-    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
-      auto* a = n->getAsAggregate();
-      if (!a || a->getOp() != EOpReflect || a->getSequence().size() != 2) return true;
-      TIntermNode* incident = a->getSequence()[0];
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (!is_builtin_call(e, "reflect") || e.args.size() != 2) return true;
+      const Expr* incident = e.args[0];
       bool suspicious = frag_to_light(incident);
       std::string name;
-      if (auto* s = incident->getAsSymbolNode()) {
-        name = symbol_name(s);
-        auto it = defs.find(s->getId());
+      if (incident->kind == ExprKind::name) {
+        name = incident->text;
+        auto it = incident->symbol ? defs.find(incident->symbol->id) : defs.end();
         if (it != defs.end())
-          suspicious = std::all_of(it->second.begin(), it->second.end(), [&](TIntermTyped* d) { return frag_to_light(d); });
+          suspicious = std::all_of(it->second.begin(), it->second.end(), [&](const Expr* d) { return frag_to_light(d); });
       }
       if (!suspicious) return true;
-      const TSourceLoc& loc = a->getLoc();
       std::string shown = name.empty() ? "the first argument" : "'" + name + "'";
-      out.add(unit, loc.line, token_column(unit, loc.line, loc.column, "reflect"),
+      out.add(unit, e.loc,
               "reflect() expects the light-to-fragment direction, but " + shown +
                   " points from the fragment to the light; did you mean reflect(-" + (name.empty() ? "..." : name) +
-                  ", ...)?");
+                  ", ...)?",
+              name);
       return true;
     });
   }

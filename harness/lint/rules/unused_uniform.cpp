@@ -1,15 +1,12 @@
 // unused-uniform: a uniform no stage of the program reads. GL drops it from the
 // program (glGetUniformLocation returns -1, glUniform* silently does nothing), which
 // is how a typo in a uniform's use or a forgotten term goes unnoticed. glslang does
-// not warn and reflection just leaves it out, so the declaration line comes from the
-// token scan.
+// not warn and reflection just leaves it out.
 #include "lint/ast_util.h"
 #include "lint/rules/rules.h"
 
 namespace sc::lint {
 namespace {
-
-using namespace glslang;
 
 class UnusedUniform : public Rule {
  public:
@@ -21,21 +18,23 @@ class UnusedUniform : public Rule {
            "it has no effect. Either a term that should use it is missing, a use is misspelled, or the "
            "declaration can go.";
   }
+  bool needs_partner() const override { return true; }
   void check_stage(const StageUnit& unit, Findings& out) const override {
-    TIntermNode* root = unit.root();
-    if (!root) return;
-    GlobalUse use = global_use(root);
+    const TranslationUnit* ast = unit.ast();
+    if (!ast) return;
+    if (unit.partner && !unit.partner->ast()) return;  // its reads are unknown (the driver says so)
+    GlobalUse use = global_use(*ast);
     GlobalUse other;
-    if (unit.partner && unit.partner->root()) other = global_use(unit.partner->root());
-    for (TIntermSymbol* s : linker_objects(root)) {
-      if (s->getQualifier().storage != EvqUniform || s->getType().getBasicType() == EbtBlock) continue;
-      std::string name = symbol_name(s);
+    if (unit.partner) other = global_use(*unit.partner->ast());
+    for (const Symbol* s : ast->globals) {
+      if (s->qualifiers.storage != Storage::uniform || s->is_block()) continue;
+      const std::string& name = s->name;
       if (name.empty() || name.compare(0, 3, "gl_") == 0) continue;
-      if (use.read.count(name) || other.read.count(name)) continue;
-      const Declaration* d = find_declaration(unit.scan, name, {"uniform"});
-      out.add(unit, d ? d->line : 0, d ? d->column : 0,
-              "uniform '" + name + "' is declared but never used" +
-                  (unit.partner ? " by either stage" : "") + ": GL drops it and setting it does nothing");
+      if (use.reads(name) || other.reads(name)) continue;
+      out.add(unit, s->loc,
+              "uniform '" + name + "' is declared but never used" + (unit.partner ? " by either stage" : "") +
+                  ": GL drops it and setting it does nothing",
+              name);
     }
   }
 };

@@ -7,8 +7,6 @@
 namespace sc::lint {
 namespace {
 
-using namespace glslang;
-
 class UnusedVertexOutput : public Rule {
  public:
   const char* id() const override { return "unused-vertex-output"; }
@@ -18,15 +16,19 @@ class UnusedVertexOutput : public Rule {
     return "The vertex shader writes an output that no fragment input of the same name reads. Either the "
            "fragment shader misses a term that needs it (or spells it differently), or the output can go.";
   }
+  bool is_pair_rule() const override { return true; }
   void check_pair(const StageUnit& vs, const StageUnit& fs, Findings& out) const override {
-    GlobalUse fuse = global_use(fs.root());
-    for (const auto& d : vs.scan.declarations) {
-      if ((d.storage != "out" && d.storage != "varying") || d.is_block) continue;
-      if (fuse.read.count(d.name)) continue;
-      bool declared = find_declaration(fs.scan, d.name, {"in", "varying"}) != nullptr;
-      out.add(vs, d.line, d.column,
-              "vertex output '" + d.name + "' is never read by the fragment shader" +
-                  (declared ? " (it declares the input but does not use it)" : ""));
+    GlobalUse fuse = global_use(*fs.ast());
+    for (const Symbol* d : vs.ast()->globals) {
+      Storage st = d->qualifiers.storage;
+      if ((st != Storage::out && st != Storage::varying) || d->is_block() || d->name.empty()) continue;
+      if (fuse.reads(d->name)) continue;
+      const Symbol* input = find_global(*fs.ast(), d->name, {Storage::in, Storage::varying});
+      out.add(vs, d->loc,
+              "vertex output '" + d->name + "' is never read by the fragment shader" +
+                  (input ? " (it declares the input but does not use it)" : ""),
+              d->name);
+      if (input) out.note(fs, input->loc, "the fragment shader's unused input '" + d->name + "' is declared here");
     }
   }
 };

@@ -4,7 +4,7 @@ out vec4 FragColor;
 void main()
 {
     vec3 c = vec3(0.0);
-    if (Normal.z == 1.0) c = vec3(1.0); // EXPECT: float-equality
-    if (Normal.x != Normal.y) c.g = 0.5; // EXPECT: float-equality
+    if (Normal.z == 1.0) c = vec3(1.0); // EXPECT: warning@:18 float-equality "floating-point comparison with '==': exact"
+    if (Normal.x != Normal.y) c.g = 0.5; // EXPECT: warning@:18 float-equality "floating-point comparison with '!=': exact"
     FragColor = vec4(c, 1.0);
 }

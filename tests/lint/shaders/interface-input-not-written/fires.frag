@@ -1,6 +1,6 @@
 #version 330 core
-in vec3 fragPos; // EXPECT: interface-input-not-written
-in vec3 Normal;
+in vec3 fragPos; // EXPECT: error@:9 interface-input-not-written "fragment input 'fragPos' is not"
+in vec3 Normal; // EXPECT: note@:9 interface-input-not-written "the fragment shader's input 'Normal'"
 out vec4 FragColor;
 uniform vec3 lightPos;
 void main()

@@ -1,6 +1,6 @@
 #version 330 core
-in vec4 Normal; // EXPECT: interface-mismatch
-in vec3 Color; // EXPECT: interface-mismatch
+in vec4 Normal; // EXPECT: error@:9 interface-mismatch "fragment input 'Normal' is vec4"
+in vec3 Color; // EXPECT: error@:9 interface-mismatch "fragment input 'Color' is smooth"
 out vec4 FragColor;
 void main()
 {

@@ -2,7 +2,7 @@
 in VS_OUT {
     vec3 FragPos;
     vec3 TexCoord;
-} fs_in; // EXPECT: interface-mismatch
+} fs_in; // EXPECT: error@:3 interface-mismatch "fragment input block 'VS_OUT' member"
 out vec4 FragColor;
 void main()
 {

@@ -4,7 +4,7 @@ uniform float speed;
 void main()
 {
     float x = 0.0;
-    for (;;) { x += speed; } // EXPECT: loop-unbounded
-    while (true) { x *= 0.5; } // EXPECT: loop-unbounded
+    for (;;) { x += speed; } // EXPECT: warning@:5 loop-unbounded "loop has no bound and"
+    while (true) { x *= 0.5; } // EXPECT: warning@:5 loop-unbounded "loop has no bound and"
     FragColor = vec4(x);
 }

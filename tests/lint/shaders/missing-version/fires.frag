@@ -1,4 +1,4 @@
-// EXPECT: missing-version
+// EXPECT: error@:1 missing-version "no #version directive: drivers compile"
 out vec4 FragColor;
 void main()
 {

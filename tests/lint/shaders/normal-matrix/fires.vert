@@ -9,7 +9,7 @@ uniform mat4 projection;
 void main()
 {
     FragPos = vec3(model * vec4(aPos, 1.0));
-    Normal = mat3(model) * aNormal; // EXPECT: normal-matrix
-    Normal += vec3(model * vec4(aNormal, 0.0)); // EXPECT: normal-matrix
+    Normal = mat3(model) * aNormal; // EXPECT: note@:14 normal-matrix "normal transformed by mat3(model): wrong"
+    Normal += vec3(model * vec4(aNormal, 0.0)); // EXPECT: note@:26 normal-matrix "normal transformed by the model"
     gl_Position = projection * view * vec4(FragPos, 1.0);
 }

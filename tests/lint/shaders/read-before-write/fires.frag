@@ -5,7 +5,7 @@ void main()
 {
     vec3 result;
     float ambient;
-    ambient += 0.1; // EXPECT: read-before-write
-    result = result + ambient * lightColor; // EXPECT: read-before-write
+    ambient += 0.1; // EXPECT: warning@:5 read-before-write "'ambient' is read before anything"
+    result = result + ambient * lightColor; // EXPECT: warning@:14 read-before-write "'result' is read before anything"
     FragColor = vec4(result, 1.0);
 }

@@ -1,7 +1,7 @@
 #version 330 core
 out vec4 FragColor;
 uniform vec3 objectColor;
-uniform vec3 rimColor; // EXPECT: unused-uniform
+uniform vec3 rimColor; // EXPECT: warning@:14 unused-uniform "uniform 'rimColor' is declared but"
 vec3 rim()
 {
     return rimColor;

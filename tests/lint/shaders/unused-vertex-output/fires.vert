@@ -2,7 +2,7 @@
 layout (location = 0) in vec3 aPos;
 layout (location = 1) in vec3 aNormal;
 out vec3 FragPos;
-out vec3 Normal; // EXPECT: unused-vertex-output
+out vec3 Normal; // EXPECT: warning@:10 unused-vertex-output "vertex output 'Normal' is never"
 uniform mat4 model;
 uniform mat4 view;
 uniform mat4 projection;

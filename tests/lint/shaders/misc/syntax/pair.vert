@@ -1,0 +1,9 @@
+#version 330 core
+layout (location = 0) in vec3 aPos;
+out vec3 Color;
+uniform vec3 tint;
+void main()
+{
+    Color = aPos;
+    gl_Position = vec4(aPos, 1.0);
+}
