@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "core/glsl_lexer.h"
+
 namespace sc {
 namespace {
 
@@ -15,39 +17,28 @@ struct Token {
   std::string text;
 };
 
-// GLSL tokens, skipping comments and preprocessor lines (#version must never change).
+// The shader's tokens from the project's lexer, without comments and preprocessor lines
+// (#version must never change). Operators are the ones the mutation operators were
+// written against: the lexer's other multi-character operators ("<<", "&=", ...) are
+// split as they always were here.
 std::vector<Token> tokenize(const std::string& s) {
+  static const std::set<std::string> kept = {"==", "!=", "<=", ">=", "&&", "||", "++", "--", "+=", "-=", "*=", "/="};
   std::vector<Token> out;
-  size_t i = 0;
-  bool line_start = true;
-  while (i < s.size()) {
-    char c = s[i];
-    if (c == '\n') { line_start = true; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    if (line_start && c == '#') { while (i < s.size() && s[i] != '\n') ++i; continue; }
-    line_start = false;
-    if (c == '/' && i + 1 < s.size() && s[i + 1] == '/') { while (i < s.size() && s[i] != '\n') ++i; continue; }
-    if (c == '/' && i + 1 < s.size() && s[i + 1] == '*') {
-      size_t e = s.find("*/", i + 2);
-      i = e == std::string::npos ? s.size() : e + 2;
-      continue;
-    }
-    size_t b = i;
-    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
-      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) ++i;
-      out.push_back({Token::ident, b, i, s.substr(b, i - b)});
-    } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
-      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '.' ||
-                              ((s[i] == '+' || s[i] == '-') && (s[i - 1] == 'e' || s[i - 1] == 'E'))))
-        ++i;
-      out.push_back({Token::number, b, i, s.substr(b, i - b)});
+  for (const glsl::Token& t : glsl::lex(s).tokens) {
+    if (t.directive) continue;
+    if (t.kind == glsl::TokenKind::identifier) {
+      out.push_back({Token::ident, t.begin, t.end, t.text});
+    } else if (t.kind == glsl::TokenKind::number) {
+      out.push_back({Token::number, t.begin, t.end, t.text});
+    } else if (t.text.size() == 1 || kept.count(t.text)) {
+      out.push_back({Token::punct, t.begin, t.end, t.text});
     } else {
-      static const char* two[] = {"==", "!=", "<=", ">=", "&&", "||", "++", "--", "+=", "-=", "*=", "/="};
-      size_t len = 1;
-      for (const char* t : two)
-        if (s.compare(i, 2, t) == 0) len = 2;
-      i += len;
-      out.push_back({Token::punct, b, i, s.substr(b, len)});
+      // "<<=" is "<" and "<=" here: split greedily, keeping the two-character ones above.
+      for (size_t k = 0; k < t.text.size();) {
+        size_t len = k + 1 < t.text.size() && kept.count(t.text.substr(k, 2)) ? 2 : 1;
+        out.push_back({Token::punct, t.begin + k, t.begin + k + len, t.text.substr(k, len)});
+        k += len;
+      }
     }
   }
   return out;

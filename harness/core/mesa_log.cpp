@@ -1,10 +1,10 @@
 #include "core/mesa_log.h"
 
-#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
 
+#include "core/glsl_lexer.h"
 #include "core/text_util.h"
 
 namespace sc {
@@ -41,8 +41,6 @@ bool take_severity(std::string& rest, Severity& sev) {
   }
   return false;
 }
-
-bool is_ident(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // Mesa counts columns in glcpp's output, where every run of white space and
 // comments is one space ("    x = y;" is " x = y;"). Maps such a 1-based column
@@ -118,37 +116,18 @@ Diagnostics parse_mesa_compile_log(const std::string& log, const std::string& fi
 }
 
 bool find_declaration(const std::string& source, const std::string& identifier, int& line, int& column) {
-  int ln = 1, col = 1;
-  bool line_comment = false, block_comment = false;
-  for (size_t i = 0; i < source.size(); ++i) {
-    char c = source[i];
-    if (c == '\n') {
-      ++ln;
-      col = 1;
-      line_comment = false;
-      continue;
-    }
-    if (!line_comment && !block_comment && c == '/' && i + 1 < source.size() &&
-        (source[i + 1] == '/' || source[i + 1] == '*')) {
-      // Both characters of the opener: in "/*/" the '*' does not also close the comment.
-      (source[i + 1] == '/' ? line_comment : block_comment) = true;
-      ++i;
-      col += 2;
-      continue;
-    } else if (block_comment && c == '*' && i + 1 < source.size() && source[i + 1] == '/') {
-      block_comment = false;
-      ++i;
-      col += 2;
-      continue;
-    }
-    if (!line_comment && !block_comment && source.compare(i, identifier.size(), identifier) == 0 &&
-        (i == 0 || !is_ident(source[i - 1])) &&
-        (i + identifier.size() >= source.size() || !is_ident(source[i + identifier.size()]))) {
-      line = ln;
-      column = col;
-      return true;
-    }
-    ++col;
+  if (identifier.empty()) return false;
+  // The first occurrence outside comments: a token with that text, or for a name such
+  // as "lights[0]" a run of tokens that spells it.
+  const std::vector<glsl::Token> tokens = glsl::lex(source).tokens;
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    std::string spelled = tokens[i].text;
+    for (size_t k = i + 1; k < tokens.size() && spelled.size() < identifier.size() && tokens[k].begin == tokens[k - 1].end; ++k)
+      spelled += tokens[k].text;  // no spaces inside a name
+    if (spelled != identifier) continue;
+    line = tokens[i].line;
+    column = tokens[i].column;
+    return true;
   }
   return false;
 }

@@ -1,7 +1,8 @@
 #include "grade/integrity.h"
 
-#include <cctype>
 #include <unordered_set>
+
+#include "core/glsl_lexer.h"
 
 namespace sc::grade {
 namespace {
@@ -25,32 +26,41 @@ const std::unordered_set<std::string>& glsl_words() {
   return words;
 }
 
-std::vector<std::string> tokens(const std::string& s, bool anonymise) {
-  std::vector<std::string> out;
-  size_t i = 0, n = s.size();
-  while (i < n) {
-    char c = s[i];
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-    } else if (c == '/' && i + 1 < n && s[i + 1] == '/') {
-      while (i < n && s[i] != '\n') ++i;
-    } else if (c == '/' && i + 1 < n && s[i + 1] == '*') {
-      size_t e = s.find("*/", i + 2);
-      i = e == std::string::npos ? n : e + 2;
-    } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
-      size_t b = i;
-      while (i < n && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) ++i;
-      std::string w = s.substr(b, i - b);
-      out.push_back(anonymise && !glsl_words().count(w) ? "$" : w);
-    } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
-      size_t b = i;
-      while (i < n && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '.')) ++i;
-      out.push_back(s.substr(b, i - b));
-    } else {
-      out.push_back(std::string(1, c));
-      ++i;
+// The words of a shader from the project's lexer, comments left out and preprocessor
+// lines kept, at the grain the fingerprints were always taken at: operators one
+// character each, a number split at an exponent's sign (1e-5 is 1e - 5), an #include's
+// "name" as its characters' words.
+void add_words(const glsl::LexedText& lexed, bool anonymise, std::vector<std::string>& out) {
+  for (const glsl::Token& t : lexed.tokens) {
+    switch (t.kind) {
+      case glsl::TokenKind::identifier:
+        out.push_back(anonymise && !glsl_words().count(t.text) ? "$" : t.text);
+        break;
+      case glsl::TokenKind::number: {
+        size_t start = 0;
+        for (size_t k = 1; k < t.text.size(); ++k)
+          if (t.text[k] == '+' || t.text[k] == '-') {
+            out.push_back(t.text.substr(start, k - start));
+            out.push_back(t.text.substr(k, 1));
+            start = k + 1;
+          }
+        if (start < t.text.size()) out.push_back(t.text.substr(start));
+        break;
+      }
+      case glsl::TokenKind::header:
+        // Outside a directive the quotes are no header: the same text lexes to its words.
+        add_words(glsl::lex(t.text), anonymise, out);
+        break;
+      default:
+        for (char c : t.text) out.push_back(std::string(1, c));
+        break;
     }
   }
+}
+
+std::vector<std::string> tokens(const std::string& s, bool anonymise) {
+  std::vector<std::string> out;
+  add_words(glsl::lex(s), anonymise, out);
   return out;
 }
 
