@@ -126,8 +126,9 @@ TEST(Driver, SyntaxErrorSkipsTheTreeRulesWithANote) {
   // Alone, the note does not mention the pair rules.
   LintResult alone = l.lint_file(kMisc + "/syntax/pair.frag");
   ASSERT_EQ(count_rule(alone, "syntax"), 1) << dump(alone);
-  for (const auto& d : alone.diagnostics)
+  for (const auto& d : alone.diagnostics) {
     if (d.rule == "syntax") EXPECT_EQ(d.message.find("pair"), std::string::npos) << d.message;
+  }
 }
 
 TEST(Driver, RelatedLocationsAreNotesAfterTheirFinding) {

@@ -1,6 +1,7 @@
 #include "lint/frontend/types.h"
 
 #include <cstring>
+#include <unordered_map>
 
 namespace sc::lint {
 
@@ -137,9 +138,8 @@ bool matrix_size(std::string_view word, const char* prefix, int& cols, int& rows
   return false;
 }
 
-}  // namespace
-
-bool builtin_type(std::string_view w, Type& out) {
+// The type of a built-in type word, computed (builtin_type() keeps a table of these).
+bool compute_builtin_type(std::string_view w, Type& out) {
   static const std::pair<const char*, BaseType> scalars[] = {
       {"void", BaseType::void_}, {"bool", BaseType::bool_},     {"int", BaseType::int_},
       {"uint", BaseType::uint_}, {"float", BaseType::float_},   {"double", BaseType::double_},
@@ -175,6 +175,36 @@ bool builtin_type(std::string_view w, Type& out) {
         return true;
       }
   return false;
+}
+
+}  // namespace
+
+bool builtin_type(std::string_view w, Type& out) {
+  // Asked for almost every identifier the parser meets: a table, built once.
+  static const std::unordered_map<std::string, Type> table = [] {
+    std::unordered_map<std::string, Type> m;
+    std::vector<std::string> words = {"void", "bool", "int", "uint", "float", "double", "atomic_uint"};
+    for (const char* p : {"", "i", "u", "b", "d"})
+      for (int n = 2; n <= 4; ++n) words.push_back(std::string(p) + "vec" + std::to_string(n));
+    for (const char* p : {"", "d"})
+      for (int c = 2; c <= 4; ++c) {
+        words.push_back(std::string(p) + "mat" + std::to_string(c));
+        for (int r = 2; r <= 4; ++r) words.push_back(std::string(p) + "mat" + std::to_string(c) + "x" + std::to_string(r));
+      }
+    for (const char* s : kSamplers) words.push_back(s);
+    for (const char* p : {"", "i", "u"})
+      for (const char* s : kImages) words.push_back(std::string(p) + s);
+    for (const std::string& w : words) {
+      Type t;
+      if (compute_builtin_type(w, t)) m.emplace(w, t);
+    }
+    return m;
+  }();
+  if (w.empty() || w.size() > 32) return false;
+  auto it = table.find(std::string(w));
+  if (it == table.end()) return false;
+  out = it->second;
+  return true;
 }
 
 bool converts_implicitly(BaseType from, BaseType to) {
