@@ -45,6 +45,8 @@ add_library(sc_lint STATIC
   rules/case_uniform_unbound.cpp
   rules/case_value_type.cpp)
 # Headers are included as "lint/..."; harness/ is on sc_core's public include path.
+# glslang is private: only compiler.cpp includes it (its public headers), no header of ours does.
 target_link_libraries(sc_lint
-  PUBLIC sc_core sc_cases sc_binding glslang::glslang
-  PRIVATE glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PUBLIC sc_core sc_cases sc_binding
+  PRIVATE glslang::glslang glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS})

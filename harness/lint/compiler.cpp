@@ -5,6 +5,7 @@
 #include <glslang/build_info.h>
 
 #include <cctype>
+#include <climits>
 #include <mutex>
 #include <sstream>
 
@@ -46,6 +47,35 @@ int column_of(const StageUnit& unit, int line, const std::string& word) {
   return 0;
 }
 
+// glslang numbers lines after `#line N [S]` from N (and names the string S): the expanded
+// line a (name, line) of its log stands for. Without #line they are the same.
+int expanded_line_of(const StageUnit& unit, const std::string& name, int line) {
+  struct Region {
+    int first_expanded, first_logical;
+    std::string name;
+  };
+  std::vector<Region> regions{{1, 1, kLogName}};
+  const glsl::LexedText& lexed = unit.scan.lexed;
+  for (const glsl::Directive& d : lexed.directives) {
+    if (d.name != "line" || d.first + 2 >= d.last) continue;
+    const glsl::Token& n = lexed.tokens[d.first + 2];
+    if (n.kind != glsl::TokenKind::number) continue;
+    std::string source = regions.back().name;
+    if (d.first + 3 < d.last && lexed.tokens[d.first + 3].kind == glsl::TokenKind::number)
+      source = std::to_string(std::atoi(lexed.tokens[d.first + 3].text.c_str()));
+    regions.push_back(Region{d.end_line + 1, std::atoi(n.text.c_str()), source});
+  }
+  if (regions.size() == 1) return line;
+  auto same_name = [&](const std::string& a) { return a == name || ((a == kLogName || a == "0") && (name == kLogName || name == "0")); };
+  for (size_t i = 0; i < regions.size(); ++i) {
+    const Region& r = regions[i];
+    int expanded = r.first_expanded + (line - r.first_logical);
+    int end = i + 1 < regions.size() ? regions[i + 1].first_expanded : INT_MAX;
+    if (same_name(r.name) && line >= r.first_logical && expanded < end) return expanded;
+  }
+  return line;
+}
+
 }  // namespace
 
 void ensure_glslang_initialized() {
@@ -57,7 +87,6 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
   Diagnostics out;
   std::istringstream in(log);
   std::string line;
-  const std::string prefix = std::string(kLogName) + ":";
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     Severity sev;
@@ -65,12 +94,18 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
     if (line.compare(0, 7, "ERROR: ") == 0) { sev = Severity::error; p = 7; }
     else if (line.compare(0, 9, "WARNING: ") == 0) { sev = Severity::warning; p = 9; }
     else continue;
+    // "shader:12: ...", or "3:12: ..." after `#line 10 3` renamed the source string.
     std::string rest = line.substr(p);
-    if (rest.compare(0, prefix.size(), prefix) != 0) continue;  // summaries: "N compilation errors."
-    rest = rest.substr(prefix.size());
+    size_t name_end = rest.find(':');
+    if (name_end == std::string::npos) continue;
+    std::string name = rest.substr(0, name_end);
+    bool number = !name.empty() && name.find_first_not_of("0123456789") == std::string::npos;
+    if (name != kLogName && !number) continue;
+    rest = rest.substr(name_end + 1);
     size_t colon = rest.find(':');
-    if (colon == std::string::npos) continue;
-    int expanded_line = std::atoi(rest.substr(0, colon).c_str());
+    if (colon == std::string::npos || colon == 0 || rest.find_first_not_of("0123456789") != colon)
+      continue;  // summaries: "N compilation errors."
+    int expanded_line = expanded_line_of(unit, name, std::atoi(rest.substr(0, colon).c_str()));
     // glslang 15 and later: "line:col:".
     int glslang_column = 0;
     size_t digits = rest.find_first_not_of("0123456789", colon + 1);

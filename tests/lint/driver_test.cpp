@@ -173,6 +173,25 @@ TEST(Compiler, GlslangLogsWithAndWithoutColumns) {
   EXPECT_EQ(ds[2].message, "'': something padded");
 }
 
+TEST(Compiler, GlslangLogsAfterLineDirectives) {
+  // glslang numbers lines after `#line N` from N, and names the string S after `#line N S`.
+  StageUnit u;
+  u.path = "x.frag";
+  load_source_text("x.frag",
+                   "#version 330 core\nout vec4 c;\n#line 100\nvoid main() {\n  c = vec4(undef1);\n#line 200 7\n"
+                   "  c = vec4(undef2);\n}\n",
+                   {}, u.source);
+  u.scan = scan_source(u.source.text);
+  Diagnostics ds = parse_glslang_log(
+      "ERROR: shader:101: 'undef1' : undeclared identifier \nERROR: 7:200:12: 'undef2' : undeclared identifier \n", u,
+      "compile");
+  ASSERT_EQ(ds.size(), 2u);
+  EXPECT_EQ(ds[0].line, 5);
+  EXPECT_EQ(ds[0].column, 12);
+  EXPECT_EQ(ds[1].line, 7);
+  EXPECT_EQ(ds[1].column, 12);
+}
+
 TEST(Driver, IncludesMapFindingsToTheIncludedFile) {
   LintOptions o = no_config();
   o.include_dirs = {kMisc + "/include/lib"};
