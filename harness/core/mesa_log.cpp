@@ -1,5 +1,6 @@
 #include "core/mesa_log.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -44,8 +45,9 @@ bool take_severity(std::string& rest, Severity& sev) {
 
 // Mesa counts columns in glcpp's output, where every run of white space and
 // comments is one space ("    x = y;" is " x = y;"). Maps such a 1-based column
-// on `line` (1-based) back to the user's text; unchanged when it cannot.
-int source_column(const std::string& source, int line, int column) {
+// on `line` (1-based) back to the user's text; unchanged when it cannot (a comment
+// that goes on past the line). The comments are the lexer's.
+int source_column(const std::string& source, const glsl::LexedText& lexed, int line, int column) {
   if (line <= 0 || column <= 0) return column;
   size_t start = 0;
   for (int l = 1; l < line; ++l) {
@@ -54,28 +56,33 @@ int source_column(const std::string& source, int line, int column) {
     ++start;
   }
   size_t end = source.find('\n', start);
-  const std::string text = source.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  if (end == std::string::npos) end = source.size();
+  // The comment that covers byte `pos`, or null (comments are in text order).
+  auto comment_at = [&](size_t pos) -> const glsl::Comment* {
+    auto after = std::upper_bound(lexed.comments.begin(), lexed.comments.end(), pos,
+                                  [](size_t p, const glsl::Comment& c) { return p < c.begin; });
+    if (after == lexed.comments.begin()) return nullptr;
+    const glsl::Comment& c = *(after - 1);
+    return pos < c.end ? &c : nullptr;
+  };
   auto space = [](char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; };
   int out = 0;  // output column (1-based) of the character being looked at
-  for (size_t i = 0; i < text.size();) {
+  for (size_t i = start; i < end;) {
     bool run = false;
-    while (i < text.size()) {
-      if (space(text[i])) {
+    while (i < end) {
+      if (space(source[i])) {
         ++i;
-      } else if (text.compare(i, 2, "/*") == 0) {
-        size_t close = text.find("*/", i + 2);
-        if (close == std::string::npos) return column;  // a comment over several lines: give up
-        i = close + 2;
-      } else if (text.compare(i, 2, "//") == 0) {
-        i = text.size();
+      } else if (const glsl::Comment* c = comment_at(i)) {
+        if (c->end > end && c->block) return column;  // a comment over several lines: give up
+        i = std::min(c->end, end);
       } else {
         break;
       }
       run = true;
     }
-    if (run && ++out == column) return static_cast<int>(i < text.size() ? i : i - 1) + 1;
-    if (i >= text.size()) break;
-    if (++out == column) return static_cast<int>(i) + 1;
+    if (run && ++out == column) return static_cast<int>((i < end ? i : i - 1) - start) + 1;
+    if (i >= end) break;
+    if (++out == column) return static_cast<int>(i - start) + 1;
     ++i;
   }
   return column;
@@ -86,6 +93,7 @@ int source_column(const std::string& source, int line, int column) {
 Diagnostics parse_mesa_compile_log(const std::string& log, const std::string& file, const std::string& source,
                                    const std::string& rule) {
   Diagnostics out;
+  const glsl::LexedText lexed = glsl::lex(source);
   for (const std::string& raw : lines_of(log)) {
     // "0:12(5): error: message"
     int str = 0, line = 0, col = 0;
@@ -110,7 +118,7 @@ Diagnostics parse_mesa_compile_log(const std::string& log, const std::string& fi
       if (!out.empty()) out.back().message += " " + trim(raw);
       continue;
     }
-    out.push_back(Diagnostic{file, line, preprocessor ? col : source_column(source, line, col), sev, rule, rest});
+    out.push_back(Diagnostic{file, line, preprocessor ? col : source_column(source, lexed, line, col), sev, rule, rest});
   }
   return out;
 }
