@@ -233,6 +233,11 @@ TEST(MesaCompileLog, ColumnsAreMappedBackToTheUsersText) {
   ASSERT_EQ(ds.size(), 2u);
   EXPECT_EQ(ds[0].column, 99);
   EXPECT_EQ(ds[1].column, 4);
+  // A line that starts inside a block comment opened on a line above: that part is a run too.
+  std::string multi = "float a; /* one\n two */  z = 1;\n";
+  ds = parse_mesa_compile_log("0:2(2): error: `z' undeclared\n", "x.frag", multi);
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].column, column_of(multi, 2, "z"));
 }
 
 TEST(MesaLinkLog, PlacedAtTheDeclarationOfTheQuotedName) {
@@ -287,6 +292,19 @@ TEST(FindDeclaration, CommentOpenerIsNotAlsoItsCloser) {
   ASSERT_TRUE(find_declaration(src, "lightPos", line, col));
   EXPECT_EQ(line, 2);
   EXPECT_EQ(col, 14);
+}
+
+TEST(FindDeclaration, ANameOfSeveralTokens) {
+  int line = 0, col = 0;
+  ASSERT_TRUE(find_declaration("x = a.b;\nuniform float a . b;\n", "a.b", line, col));
+  EXPECT_EQ(line, 1);
+  EXPECT_EQ(col, 5);
+  EXPECT_FALSE(find_declaration("float a . b;\n", "a.b", line, col));  // not spelled that way
+  // A commented-out declaration and a preprocessor line are looked through like the lexer does.
+  ASSERT_TRUE(find_declaration("/*\nuniform vec3 x;\n*/\n#define Y 1\nuniform vec3 x;\n", "x", line, col));
+  EXPECT_EQ(line, 5);
+  ASSERT_TRUE(find_declaration("#define Y 1\n", "Y", line, col));
+  EXPECT_EQ(col, 9);
 }
 
 TEST(FindDeclaration, FirstLineAndEndOfText) {
