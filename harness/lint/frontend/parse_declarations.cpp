@@ -252,8 +252,7 @@ Stmt* Parser::declarators(const Qualifiers& q, const Type& type, SymbolKind kind
   return s;
 }
 
-void Parser::function(const Qualifiers& q, const Type& ret) {
-  (void)q;
+void Parser::function(const Type& ret) {
   tree_.function_storage.emplace_back();
   FunctionDecl* f = &tree_.function_storage.back();
   f->loc = loc();
@@ -336,7 +335,7 @@ void Parser::external_declaration() {
     return;
   }
   if (at_identifier() && at("(", 1)) {
-    function(q, type);
+    function(type);
     return;
   }
   Stmt* s = declarators(q, type, SymbolKind::global, start);

@@ -65,7 +65,7 @@ class Parser {
   bool type_specifier(Type& out);                  // false (with an error) when there is no type
   void array_suffix(Type& t);                      // [N][M] after a name or a type
   Stmt* declarators(const Qualifiers& q, const Type& type, SymbolKind kind, Loc start);
-  void function(const Qualifiers& q, const Type& ret);
+  void function(const Type& ret);
   void interface_block(const Qualifiers& q);
   Stmt* local_declaration();                       // a declaration statement in a function body
   Expr* initializer(const Type& type);

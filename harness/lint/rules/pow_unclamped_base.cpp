@@ -26,11 +26,17 @@ class NonNegative {
       case ExprKind::name: {
         const Symbol* s = e->symbol;
         if (!s || s->kind != SymbolKind::local) return false;
+        // Each local is judged once (x = x; x = x; ... would otherwise multiply the work
+        // at every level); one that depends on itself is not proven.
+        auto known = memo_.find(s->id);
+        if (known != memo_.end()) return known->second;
         auto it = defs_.find(s->id);
         if (it == defs_.end() || it->second.empty()) return false;
-        for (const Expr* d : it->second)
-          if (!proven(d, depth + 1)) return false;
-        return true;
+        memo_[s->id] = false;
+        bool all_proven = true;
+        for (const Expr* d : it->second) all_proven = all_proven && proven(d, depth + 1);
+        memo_[s->id] = all_proven;
+        return all_proven;
       }
       case ExprKind::call:
         if (e->call == CallKind::constructor) return !e->args.empty() && all(e->args, depth);
@@ -80,6 +86,7 @@ class NonNegative {
   }
 
   std::map<int, std::vector<const Expr*>> defs_;
+  mutable std::map<int, bool> memo_;  // by symbol id: its every assignment is proven >= 0
 };
 
 class PowUnclampedBase : public Rule {
