@@ -1,7 +1,21 @@
-# sc_lint: the glslang-based linter (the only user of glslang). GL-free: --mesa loads
-# libOSMesa at run time with dlopen, so nothing here links GL or image libraries.
+# sc_lint: the linter. Its rules read its own GLSL front end (frontend/: preprocessor,
+# parser, types, constant folding); glslang (the only user of it, through its public
+# API) gives compile and link errors and reflection. GL-free: --mesa loads libOSMesa
+# at run time with dlopen, so nothing here links GL or image libraries.
 add_library(sc_lint STATIC
+  frontend/types.cpp
+  frontend/ast.cpp
+  frontend/ast_dump.cpp
+  frontend/preprocessor.cpp
+  frontend/builtins.cpp
+  frontend/constant_folding.cpp
+  frontend/parser.cpp
+  frontend/parse_declarations.cpp
+  frontend/parse_statements.cpp
+  frontend/parse_expressions.cpp
+  frontend/expression_types.cpp
   lint.cpp
+  finding_list.cpp
   stage.cpp
   source.cpp
   compiler.cpp
@@ -31,6 +45,8 @@ add_library(sc_lint STATIC
   rules/case_uniform_unbound.cpp
   rules/case_value_type.cpp)
 # Headers are included as "lint/..."; harness/ is on sc_core's public include path.
+# glslang is private: only compiler.cpp includes it (its public headers), no header of ours does.
 target_link_libraries(sc_lint
-  PUBLIC sc_core sc_cases sc_binding glslang::glslang
-  PRIVATE glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PUBLIC sc_core sc_cases sc_binding
+  PRIVATE glslang::glslang glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS})

@@ -1,5 +1,5 @@
 # Tests of the lint half (sc_lint and `shadercheck lint`).
-#   sc_lint_tests  GoogleTest: every rule's inline expectations, the driver, the formats
+#   sc_lint_tests  GoogleTest: the front end, every rule's inline expectations, the driver, the formats
 #   lint_cli_*     the shadercheck binary: exit statuses, reference shaders, README table
 include(GoogleTest)
 
@@ -7,6 +7,7 @@ include(GoogleTest)
 get_filename_component(SC_LINT_REPO "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 
 add_executable(sc_lint_tests
+  frontend_test.cpp
   rule_expectations_test.cpp
   driver_test.cpp
   formats_test.cpp)
@@ -38,3 +39,12 @@ set_tests_properties(lint_cli_shipped_cases_bindings PROPERTIES SKIP_RETURN_CODE
 add_test(NAME lint_cli_links_no_image_or_gl_library
          COMMAND sh -c "if ldd \"$1\" | grep -i -E 'OpenImageIO|OSMesa|libGL|libEGL|libOpenEXR'; then echo 'shadercheck links an image or GL library'; exit 1; fi; echo ok"
                  sh $<TARGET_FILE:shadercheck>)
+
+# The front end under libFuzzer (clang only; off by default): tests/lint/fuzz_parse_glsl.cpp.
+option(SC_LINT_FUZZ "Build the libFuzzer target fuzz_parse_glsl (needs clang)" OFF)
+if(SC_LINT_FUZZ)
+  add_executable(fuzz_parse_glsl fuzz_parse_glsl.cpp)
+  target_compile_options(fuzz_parse_glsl PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_parse_glsl PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_parse_glsl PRIVATE sc_lint)
+endif()
