@@ -18,7 +18,10 @@ add_library(sc_core STATIC
   core/digest.cpp
   core/verdict.cpp
   core/requirement.cpp
-  core/file_walk.cpp)
+  core/file_walk.cpp
+  core/terminal.cpp
+  core/progress.cpp
+  core/github.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC
@@ -59,7 +62,9 @@ add_library(sc_report STATIC
   report/diagnostic_json.cpp
   report/result_json.cpp
   report/junit.cpp
-  report/console.cpp)
+  report/console.cpp
+  report/html.cpp
+  report/github.cpp)
 target_link_libraries(sc_report PUBLIC sc_core sc_result nlohmann_json::nlohmann_json)
 
 add_library(sc_run STATIC
@@ -88,6 +93,8 @@ add_executable(shadercheck-engine
   cli/cmd_bless.cpp
   cli/cmd_render.cpp)
 target_link_libraries(shadercheck-engine PRIVATE sc_run CLI11::CLI11)
+target_compile_definitions(shadercheck PRIVATE SHADERCHECK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shadercheck-engine PRIVATE SHADERCHECK_VERSION="${PROJECT_VERSION}")
 
 # Later layers: each folder's CMakeLists.txt defines its library and adds its
 # command sources to shadercheck-engine (target_sources + target_link_libraries).

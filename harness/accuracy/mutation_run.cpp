@@ -114,7 +114,7 @@ MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOp
   VariantRunOptions vo;
   vo.pool = options.pool;
   vo.setup = options.setup;
-  std::vector<JobOutcome> outcomes = run_variant_jobs(specs, variants, jobs, vo, nullptr);
+  std::vector<JobOutcome> outcomes = run_variant_jobs(specs, variants, jobs, vo, options.progress);
   fs::remove_all(dir, ec);
 
   report.mutants.resize(mutants.size());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "accuracy/mutator.h"
+#include "accuracy/variant_run.h"
 #include "cases/case_spec.h"
 #include "core/diagnostic.h"
 #include "run/worker_pool.h"
@@ -42,6 +43,7 @@ struct MutationOptions {
   PoolOptions pool;
   WorkerSetup setup;  // the workers' renderer (driver) and limits
   std::vector<std::string> only;  // limit to these shader files (file names or paths); empty = all
+  VariantProgress progress;       // called in the parent as each (mutant, case) job finishes
 };
 
 // The mutants of each shader the specs use: (shader path, mutant), in path order.

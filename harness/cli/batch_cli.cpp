@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 #include <set>
 #include <thread>
@@ -11,7 +12,10 @@
 #include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
+#include "core/github.h"
 #include "report/console.h"
+#include "report/github.h"
+#include "report/html.h"
 #include "report/junit.h"
 #include "report/result_json.h"
 #include "run/golden_digests.h"
@@ -31,15 +35,30 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
       ->check(finite_range(0.05, 86400.0));
   app.add_option("--vertex", o.vertex_override, "use this vertex shader for every case's main object");
   app.add_option("--fragment", o.fragment_override, "use this fragment shader for every case's main object");
-  app.add_option("--json", cli.json_path, "write a JSON report to FILE");
-  app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE");
+  app.add_option("--json", cli.json_path, "write a JSON report to FILE ('-': standard output)");
+  app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE ('-': standard output)");
+  app.add_option("--html", cli.html_dir,
+                 "write an HTML report to DIR/index.html, its images beside it in DIR/images/ (open it, or "
+                 "keep DIR as a CI artifact)")
+      ->type_name("DIR");
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
-  add_renderer_option(app, o.setup.renderer);
+  add_color_option(app, cli.color);
+  add_renderer_option(app, o.setup.renderer)->each([&cli](const std::string& text) { cli.renderer_text = text; });
   o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   app.add_option("--memory-limit", o.setup.memory_limit_mb,
                  "address-space limit per worker in MiB (default " + std::to_string(kDefaultWorkerMemoryMb) +
                      "; 0 = none): a case that needs more is a crash of that case, not of the machine")
       ->check(CLI::Range(0L, 1L << 22));
+}
+
+void add_color_option(CLI::App& app, ColorMode& mode) {
+  app.add_option_function<std::string>(
+         "--color",
+         [&mode](const std::string& text) {
+           if (!parse_color_mode(text, mode)) throw CLI::ValidationError("--color", "must be auto, always or never");
+         },
+         "colour diagnostics: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->type_name("WHEN");
 }
 
 bool parse_or_exit(CLI::App& app, int argc, char** argv, int& status) {
@@ -63,7 +82,7 @@ namespace {
 // 65535-iteration loop cap and no JIT) and marks each case whose verdict differs:
 // a warning on the case, and the case no longer passes. The parent holds no GL
 // context, so the workers forked for the second pass make their own.
-void cross_check(const BatchCli& cli, BatchResult& batch) {
+void cross_check(const BatchCli& cli, BatchResult& batch, std::ostream& con) {
   BatchOptions second = cli.options;
   second.lint = false;
   second.run.out_dir.clear();
@@ -83,14 +102,71 @@ void cross_check(const BatchCli& cli, BatchResult& batch) {
     std::string msg = "cross-check: " + std::string(verdict_name(a.verdict)) + " here but " +
                       verdict_name(b.verdict) + " on " + cli.cross_check + " (" + b.message + ")";
     a.diagnostics.push_back(make_warning(a.file, 0, 0, "cross-check", msg));
-    std::cout << "CROSS-CHECK: " << a.name << ": " << msg << "\n";
+    con << "CROSS-CHECK: " << a.name << ": " << msg << "\n";
     if (a.verdict == Verdict::pass) {
       a.verdict = Verdict::fail;
       a.message = msg;
     }
   }
-  std::cout << "cross-check on " << cli.cross_check << ": " << flips << " of " << batch.results.size()
+  con << "cross-check on " << cli.cross_check << ": " << flips << " of " << batch.results.size()
             << " verdicts differ\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Quoted options that make a bless reproduce this batch's renders (the HTML report's commands).
+std::string bless_options(const BatchCli& cli) {
+  std::string out;
+  auto add = [&](const std::string& flag, const std::string& value) {
+    if (value.empty()) return;
+    out += (out.empty() ? "" : " ") + flag + " " + shell_quote(value);
+  };
+  add("--vertex", cli.options.vertex_override);
+  add("--fragment", cli.options.fragment_override);
+  add("--renderer", cli.renderer_text);
+  return out;
+}
+
+// A report file, or standard output for "-".
+bool write_report(const std::string& path, const std::string& text, const char* what) {
+  if (path == "-") {
+    std::cout << text << std::flush;
+    return static_cast<bool>(std::cout);
+  }
+  std::string why;
+  if (write_file_atomic(path, text, &why)) return true;
+  std::cerr << path << ": error: cannot write the " << what << ": " << why << "\n";
+  return false;
+}
+
+// run --using: narrows the paths to the case files that draw with one of the
+// shaders (compared as canonical paths). Case files that do not load stay, so their
+// errors are still reported. False when no case is left.
+bool select_cases_using(BatchCli& cli) {
+  std::vector<CaseResult> failed;
+  Diagnostics problems;
+  std::vector<CaseSpec> specs = load_cases(cli.options.paths, failed, problems);
+  if (has_errors(problems)) return true;  // run_batch reports them
+  auto canonical = [](const std::string& p) {
+    std::error_code ec;
+    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
+    return ec ? p : c.string();
+  };
+  std::set<std::string> wanted;
+  for (const std::string& f : cli.using_shaders) wanted.insert(canonical(f));
+  std::vector<std::string> keep;
+  for (const CaseSpec& s : specs) {
+    bool uses = false;
+    for (const ObjectSpec& o : s.objects)
+      uses = uses || wanted.count(canonical(o.shaders.vertex)) || wanted.count(canonical(o.shaders.fragment));
+    if (uses) keep.push_back(s.file);
+  }
+  for (const CaseResult& f : failed) keep.push_back(f.file);
+  if (keep.empty()) return false;
+  cli.options.paths = keep;
+  return true;
 }
 
 }  // namespace
@@ -100,31 +176,63 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   // for what finished (the rest `interrupted`), and the exit status is 130.
   InterruptScope interrupts;
   cli.options.run.cache_dir = GoldenDigests::default_dir();
-  std::set<std::string> seen;
+  if (cli.json_path == "-" && cli.junit_path == "-") {
+    std::cerr << "shadercheck " << command << ": error: --json - and --junit - cannot both use standard output\n";
+    return to_int(ExitStatus::usage);
+  }
+  if (cli.format != "text" && cli.format != "github") {
+    std::cerr << "shadercheck " << command << ": error: unknown --format '" << cli.format << "' (text, github)\n";
+    return to_int(ExitStatus::usage);
+  }
+  // A report on standard output moves the console lines to standard error.
+  const bool report_on_stdout = cli.json_path == "-" || cli.junit_path == "-" || cli.console_to_stderr;
+  std::ostream& con = report_on_stdout ? std::cerr : std::cout;
+  const bool github = cli.format == "github";
+  ConsoleStyle style;
+  style.color = !github && use_color(cli.color, report_on_stdout ? 2 : 1);
+  style.diagnostics = !github;
+  const std::string root = github ? github_root() : "";
+  if (!cli.html_dir.empty()) cli.options.run.report_dir = cli.html_dir;
+  if (!cli.using_shaders.empty() && !select_cases_using(cli)) {
+    con << "no case draws with " << (cli.using_shaders.size() == 1 ? cli.using_shaders[0] : "these shaders")
+        << ": nothing to run\n";
+    return to_int(ExitStatus::ok);
+  }
+  std::set<std::string> seen, annotated;
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
-    if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(std::cout, r, done, total, &seen);
+    if (!cli.quiet || r.verdict != Verdict::pass) print_case_line(con, r, done, total, &seen, style);
+    if (github) con << github_case_annotations(r, root, &annotated);
     if (cli.list_written)
-      for (const auto& f : r.written) std::cout << "    wrote " << f << "\n";
-    std::cout.flush();
+      for (const auto& f : r.written) con << "    wrote " << f << "\n";
+    con.flush();
   });
-  for (const auto& d : batch.problems) std::cerr << format(d) << "\n";
+  const bool err_color = use_color(cli.color, 2);
+  for (const auto& d : batch.problems) std::cerr << (github ? github_annotation(d, root) : format(d, err_color) + "\n");
   if (has_errors(batch.problems)) return to_int(ExitStatus::usage);
 
-  if (!cli.cross_check.empty() && !batch.interrupted) cross_check(cli, batch);
+  if (!cli.cross_check.empty() && !batch.interrupted) cross_check(cli, batch, con);
   if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
-    for (const auto& f : refresh_digest_sidecars(batch.goldens)) std::cout << "wrote " << f << "\n";
+    for (const auto& f : refresh_digest_sidecars(batch.goldens)) con << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);
-  print_summary(std::cout, batch.results, summary);
+  print_summary(con, batch.results, summary, style);
+  con.flush();
   bool report_failed = false;
-  std::string why;
-  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, run_report_json(batch.results, summary), &why)) {
-    std::cerr << cli.json_path << ": error: cannot write the JSON report: " << why << "\n";
+  if (!cli.json_path.empty() && !write_report(cli.json_path, run_report_json(batch.results, summary), "JSON report"))
     report_failed = true;
-  }
   if (!cli.junit_path.empty() &&
-      !write_file_atomic(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), &why)) {
-    std::cerr << cli.junit_path << ": error: cannot write the JUnit report: " << why << "\n";
+      !write_report(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), "JUnit report"))
     report_failed = true;
+  if (!cli.html_dir.empty()) {
+    HtmlContext ctx;
+    ctx.command = command;
+    ctx.bless_options = bless_options(cli);
+    const std::string page = cli.html_dir + "/index.html";
+    std::error_code ec;
+    std::filesystem::create_directories(cli.html_dir, ec);
+    if (write_report(page, run_report_html(batch.results, summary, ctx), "HTML report"))
+      con << "wrote " << page << "\n";
+    else
+      report_failed = true;
   }
   if (batch.results.empty()) {
     std::cerr << "shadercheck " << command << ": error: no cases found\n";

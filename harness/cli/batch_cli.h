@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/terminal.h"
 #include "run/batch.h"
 
 namespace sc {
@@ -16,10 +17,21 @@ struct BatchCli {
   bool list_written = false;  // bless: name every golden written
   bool refresh_digests = false;  // bless: rewrite the goldens' digest sidecars afterwards
   std::string cross_check;       // run: re-render every case on this Gallium driver and compare verdicts
+  std::string html_dir;          // --html DIR: DIR/index.html and DIR/images/ (report/html.h)
+  std::string format = "text";   // run --format: text | github (annotations)
+  ColorMode color = ColorMode::automatic;
+  std::vector<std::string> using_shaders;  // run --using: only the cases that draw with these shader files
+  bool console_to_stderr = false;  // render -o -: the image is standard output
+  std::string renderer_text;     // --renderer as given, repeated in the HTML report's bless commands
 };
 
-// Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, -q.
+// Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, --html, --color, -q.
+// `--json -` / `--junit -` write the report to standard output (the console lines go to
+// standard error then).
 void add_batch_options(CLI::App& app, BatchCli& cli);
+
+// --color=auto|always|never, the same on every command that prints diagnostics.
+void add_color_option(CLI::App& app, ColorMode& mode);
 
 // Runs the batch with progress lines and the summary on stdout, writes the
 // reports, and returns the exit status (README "Exit status").

@@ -1,7 +1,14 @@
 // `shadercheck lint`: the linter's command line. Parsing and printing only; the work
 // is in lint/lint.h.
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -9,11 +16,45 @@
 
 #include "cli/commands.h"
 #include "core/exit_status.h"
+#include "core/terminal.h"
 #include "core/text_util.h"
+#include "lint/config.h"
 #include "lint/lint.h"
 #include "lint/output.h"
 
+namespace fs = std::filesystem;
+
 namespace sc {
+namespace {
+
+// `lint -`: standard input saved under a private folder with the name it stands for
+// (its extension gives the stage), and diagnostics renamed back to that name.
+struct StdinShader {
+  std::string dir, path, shown;
+  ~StdinShader() {
+    std::error_code ec;
+    if (!dir.empty()) fs::remove_all(dir, ec);
+  }
+};
+
+bool save_stdin(const std::string& shown_name, StdinShader& out, std::string& why) {
+  std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+  if (std::cin.bad()) {
+    why = "cannot read standard input";
+    return false;
+  }
+  std::string tmpl = (fs::temp_directory_path() / "shadercheck-lint-XXXXXX").string();
+  if (!::mkdtemp(tmpl.data())) {
+    why = "cannot make a temporary folder";
+    return false;
+  }
+  out.dir = tmpl;
+  out.path = tmpl + "/" + fs::path(shown_name).filename().string();
+  out.shown = shown_name;
+  return write_file_atomic(out.path, text, &why);
+}
+
+}  // namespace
 
 int cmd_lint(int argc, char** argv) {
   CLI::App app{"Check GLSL shaders with glslang and lighting-aware rules.\n"
@@ -21,8 +62,17 @@ int cmd_lint(int argc, char** argv) {
                "shadercheck lint"};
   std::vector<std::string> paths, includes, cases;
   std::string vertex, fragment, stage, config, format = "text", fail_on = "error", output, root;
+  std::string stdin_name;
+  ColorMode color = ColorMode::automatic;
+  std::string color_text = "auto";
   bool mesa = false, no_config = false, list_rules = false;
-  app.add_option("paths", paths, "shader files or folders");
+  app.add_option("paths", paths, "shader files or folders; '-' reads one shader from standard input (see --stdin-filename)");
+  app.add_option("--stdin-filename", stdin_name,
+                 "the file that standard input stands for: its name in messages, its extension the stage, its "
+                 "folder searched for #include files and .shadercheck-lint.yaml (default: <stdin>.frag, or "
+                 "<stdin>.vert with --stage vertex)");
+  app.add_option("--color", color_text, "colour the text format: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->type_name("WHEN");
   app.add_option("--vertex", vertex, "vertex shader of a pair (with --fragment)");
   app.add_option("--fragment", fragment, "fragment shader of a pair (with --vertex)");
   app.add_option("--stage", stage, "treat every file as this stage: vertex | fragment");
@@ -33,7 +83,7 @@ int cmd_lint(int argc, char** argv) {
   app.add_flag("--no-config", no_config, "ignore .shadercheck-lint.yaml files");
   app.add_option("--format", format, "text | json | sarif | github | junit (with --list-rules: text | markdown | json)");
   app.add_option("--fail-on", fail_on, "exit 1 when a finding at or above this severity is found: note | warning | error (default error)");
-  app.add_option("-o,--output", output, "write the report to this file instead of standard output");
+  app.add_option("-o,--output", output, "write the report to this file instead of standard output ('-': standard output)");
   app.add_option("--root", root, "repository root for SARIF/GitHub paths (default: $GITHUB_WORKSPACE, the .git folder, or cwd)");
   app.add_flag("--list-rules", list_rules, "print every rule's id, default severity and doc");
   try {
@@ -46,8 +96,9 @@ int cmd_lint(int argc, char** argv) {
     std::cerr << "shadercheck lint: error: " << msg << "\n";
     return to_int(ExitStatus::usage);
   };
+  if (!parse_color_mode(color_text, color)) return usage("--color must be auto, always or never");
   auto emit = [&](const std::string& text) {
-    if (output.empty()) {
+    if (output.empty() || output == "-") {
       std::cout << text;
       return true;
     }
@@ -80,15 +131,41 @@ int cmd_lint(int argc, char** argv) {
   if (vertex.empty() != fragment.empty()) return usage("--vertex and --fragment go together");
   if (paths.empty() && vertex.empty() && cases.empty()) return usage("nothing to lint: give shader files or folders (see --help)");
 
+  StdinShader from_stdin;
+  size_t dashes = static_cast<size_t>(std::count(paths.begin(), paths.end(), std::string("-")));
+  if (dashes > 1) return usage("'-' (standard input) can be given once");
+  if (dashes == 1) {
+    if (stdin_name.empty()) stdin_name = opt.stage_override && opt.stage == lint::Stage::vertex ? "<stdin>.vert" : "<stdin>.frag";
+    std::string why;
+    if (!save_stdin(stdin_name, from_stdin, why)) return usage(why);
+    paths.erase(std::find(paths.begin(), paths.end(), std::string("-")));
+    // #include and the config are looked up where the file stands (not in the temporary folder).
+    std::string folder = fs::path(stdin_name).parent_path().string();
+    opt.include_dirs.insert(opt.include_dirs.begin(), folder.empty() ? "." : folder);
+    if (opt.config_path.empty() && opt.find_config) opt.config_path = lint::find_config_upward(stdin_name);
+  } else if (!stdin_name.empty()) {
+    return usage("--stdin-filename goes with '-' (standard input)");
+  }
+
   lint::Linter linter(opt);
   lint::LintResult result;
   if (!vertex.empty()) result.merge(linter.lint_pair(vertex, fragment));
   if (!paths.empty()) result.merge(linter.lint_paths(paths));
+  if (!from_stdin.path.empty()) {
+    lint::LintResult one = linter.lint_file(from_stdin.path);
+    for (Diagnostic& d : one.diagnostics)
+      if (d.file == from_stdin.path) d.file = from_stdin.shown;
+    for (std::string& p : one.paths)
+      if (p == from_stdin.path) p = from_stdin.shown;
+    result.merge(std::move(one));
+  }
   if (!cases.empty()) result.merge(linter.lint_cases(cases));
 
   lint::ReportOptions ro;
   ro.fail_on = threshold;
   ro.root = root;
+  ro.tool_version = kVersion;
+  ro.color = fmt == lint::Format::text && use_color(color, output.empty() || output == "-" ? 1 : -1);
   if (!emit(lint::format_report(result, fmt, ro))) return to_int(ExitStatus::usage);
   if (fmt != lint::Format::text && result.suppressed)
     std::cerr << "shadercheck lint: " << result.suppressed << " findings suppressed by NOLINT\n";

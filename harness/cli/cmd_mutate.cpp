@@ -11,6 +11,8 @@
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "core/exit_status.h"
+#include "core/progress.h"
+#include "core/terminal.h"
 #include "core/text_util.h"
 #include "run/batch.h"
 
@@ -58,7 +60,7 @@ int cmd_mutate(int argc, char** argv) {
   pool.jobs = cores ? static_cast<int>(cores) : 1;
   std::string json_path, driver;
   double min_score = 100;
-  bool list = false, verbose = false;
+  bool list = false, verbose = false, quiet = false;
   app.add_option("--cases", cases, "case files or folders (the suite)")->required();
   app.add_option("--shader", only, "mutate only this shader (file name or path; repeatable)");
   app.add_option("-j,--jobs", pool.jobs, "worker processes (default: number of cores)")->check(CLI::Range(1, 256));
@@ -70,6 +72,7 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
   app.add_flag("-v,--verbose", verbose, "also list killed and invalid mutants");
+  app.add_flag("-q,--quiet", quiet, "no progress bar (it is drawn on standard error when that is a terminal)");
   app.footer("A mutant is killed when some case does not pass; unobservable when every case renders it identically\n"
              "to the reference shaders after 8-bit quantisation (not counted); invalid when it does not compile.\n"
              "Exit status: 0 score >= --min-score and the reference shaders pass every case; 1 otherwise;\n"
@@ -102,7 +105,14 @@ int cmd_mutate(int argc, char** argv) {
   options.setup.renderer.driver = driver;
   options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   options.only = only;
+  // The bar goes to standard error: standard output is the report.
+  Progress progress(std::cerr, Progress::choose(is_terminal(2), quiet), 0);
+  options.progress = [&](size_t done, size_t total) {
+    progress.set_total(static_cast<int>(total));
+    progress.step("mutant jobs");
+  };
   MutationReport r = run_mutation(specs, options);
+  progress.finish();
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";
   if (has_errors(r.problems)) return to_int(ExitStatus::usage);
 

@@ -13,6 +13,14 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--cross-check", cli.cross_check,
                  "re-render every case on this Gallium driver (softpipe: no loop cap, no JIT) and fail the "
                  "cases whose verdict differs");
+  app.add_option("--format", cli.format,
+                 "console output: text (default), or github: GitHub Actions annotations (::error file=...) on "
+                 "each shader's file:line for compile/link errors and lint findings, and on the case file for "
+                 "each case that does not pass");
+  app.add_option("--using", cli.using_shaders,
+                 "run only the cases that draw with one of these shader files (what a pre-commit hook passes: "
+                 "the changed shaders); no such case is success")
+      ->expected(1, -1);
   bool no_lint = false;
   app.add_flag("--no-lint", no_lint, "do not lint the cases' shaders (lint findings are reported, never change a verdict)");
   app.footer(exit_status_footer());

@@ -9,6 +9,8 @@
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "core/exit_status.h"
+#include "core/progress.h"
+#include "core/terminal.h"
 #include "core/text_util.h"
 
 namespace sc {
@@ -37,7 +39,7 @@ int cmd_sweep(int argc, char** argv) {
   app.add_option("--timeout", o.pool.timeout_s, "time limit per job in seconds (default 10)")
       ->check(finite_range(0.05, 86400.0));
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
-  app.add_flag("-q,--quiet", quiet, "no progress on standard error");
+  app.add_flag("-q,--quiet", quiet, "no progress bar (drawn on standard error when that is a terminal) and no table");
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;
@@ -53,14 +55,12 @@ int cmd_sweep(int argc, char** argv) {
       o.comparators.push_back(k);
     }
   }
-  size_t last_percent = 101;
-  SweepResult r = run_sweep(o, [&](size_t done, size_t total) {
-    size_t pct = 100 * done / total;
-    if (!quiet && pct != last_percent && pct % 5 == 0) {
-      std::cerr << "sweep: " << done << " of " << total << " jobs (" << pct << " %)\n";
-      last_percent = pct;
-    }
+  Progress progress(std::cerr, Progress::choose(is_terminal(2), quiet), 0);
+  SweepResult r = run_sweep(o, [&](size_t, size_t total) {
+    progress.set_total(static_cast<int>(total));
+    progress.step("sweep jobs");
   });
+  progress.finish();
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";
   if (has_errors(r.problems)) return to_int(ExitStatus::usage);
   const std::string csv = sweep_csv(r);

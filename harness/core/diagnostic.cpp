@@ -20,22 +20,52 @@ bool parse_severity(const std::string& text, Severity& out) {
   return false;
 }
 
-std::string format(const Diagnostic& d) {
+namespace {
+
+// SGR sequences, GCC's default GCC_COLORS: error=01;31, warning=01;35, note=01;36, locus=01, quote=01, fixit/caret=32.
+constexpr const char* kReset = "\x1b[0m";
+constexpr const char* kBold = "\x1b[1m";
+constexpr const char* kCaret = "\x1b[1;32m";
+
+const char* severity_color(Severity s) {
+  switch (s) {
+    case Severity::note: return "\x1b[1;36m";
+    case Severity::warning: return "\x1b[1;35m";
+    case Severity::error: return "\x1b[1;31m";
+  }
+  return "\x1b[1;31m";
+}
+
+}  // namespace
+
+std::string format(const Diagnostic& d, bool color) {
   std::ostringstream os;
   if (!d.file.empty()) {
+    if (color) os << kBold;
     os << d.file;
     if (d.line > 0) {
       os << ':' << d.line;
       if (d.column > 0) os << ':' << d.column;
     }
-    os << ": ";
+    os << ':';
+    if (color) os << kReset;
+    os << ' ';
   }
-  os << severity_name(d.severity) << ": " << d.message;
-  if (!d.rule.empty()) os << " [" << d.rule << ']';
+  if (color) os << severity_color(d.severity);
+  os << severity_name(d.severity) << ':';
+  if (color) os << kReset;
+  os << ' ' << d.message;
+  if (!d.rule.empty()) {
+    os << " [";
+    if (color) os << severity_color(d.severity);
+    os << d.rule;
+    if (color) os << kReset;
+    os << ']';
+  }
   return os.str();
 }
 
-std::string caret_excerpt(const Diagnostic& d, const std::string& source) {
+std::string caret_excerpt(const Diagnostic& d, const std::string& source, bool color) {
   if (d.line <= 0) return "";
   int line = 1;
   size_t start = 0;
@@ -55,7 +85,8 @@ std::string caret_excerpt(const Diagnostic& d, const std::string& source) {
       caret += text[i] == '\t' ? '\t' : ' ';
     caret += '^';
   }
-  return "  " + text + "\n" + (caret.empty() ? "" : "  " + caret + "\n");
+  if (caret.empty()) return "  " + text + "\n";
+  return "  " + text + "\n  " + (color ? kCaret + caret + kReset : caret) + "\n";
 }
 
 bool has_errors(const Diagnostics& ds) {

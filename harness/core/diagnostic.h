@@ -23,12 +23,15 @@ struct Diagnostic {
 };
 
 // "path:line:col: severity: message [rule]"; unknown parts are left out
-// ("path:line: ...", "path: ..."), never printed as 0.
-std::string format(const Diagnostic& d);
+// ("path:line: ...", "path: ..."), never printed as 0. With `color` (a terminal:
+// core/terminal.h decides), the location is bold and the severity and rule id are
+// coloured as GCC and Clang do (error red, warning magenta, note cyan); the text is
+// otherwise the same, so problem matchers see the same line once SGR codes are removed.
+std::string format(const Diagnostic& d, bool color = false);
 
-// The source line the diagnostic points at followed by a caret line, or "" when
-// the line cannot be shown. `source` is the whole text of d.file.
-std::string caret_excerpt(const Diagnostic& d, const std::string& source);
+// The source line the diagnostic points at followed by a caret line (green with
+// `color`), or "" when the line cannot be shown. `source` is the whole text of d.file.
+std::string caret_excerpt(const Diagnostic& d, const std::string& source, bool color = false);
 
 using Diagnostics = std::vector<Diagnostic>;
 

@@ -1,16 +1,16 @@
-#include "grade/progress.h"
+#include "core/progress.h"
 
 #include <cstdio>
 
-namespace sc::grade {
+namespace sc {
 
-Progress::Progress(std::ostream& os, bool terminal, int total, int already_done, bool quiet)
-    : os_(os), terminal_(terminal), quiet_(quiet), total_(total), done_(already_done), resumed_(already_done),
+Progress::Progress(std::ostream& os, Mode mode, int total, int already_done)
+    : os_(os), mode_(mode), total_(total), done_(already_done), resumed_(already_done),
       start_(std::chrono::steady_clock::now()) {
-  if (already_done > 0 && !quiet_)
-    os_ << "resuming: " << already_done << " of " << total << " jobs already graded (journal)\n";
-  if (terminal_ && !quiet_) draw("");
+  if (mode_ == Mode::bar) draw("");
 }
+
+void Progress::set_total(int total) { total_ = total; }
 
 void Progress::draw(const std::string& last) {
   using namespace std::chrono;
@@ -25,7 +25,7 @@ void Progress::draw(const std::string& last) {
     std::snprintf(eta, sizeof(eta), "0:00");
   }
   const int width = 30;
-  int filled = total_ > 0 ? done_ * width / total_ : width;
+  int filled = total_ > 0 ? (done_ > total_ ? total_ : done_) * width / total_ : width;
   std::string bar(static_cast<size_t>(filled), '#');
   bar += std::string(static_cast<size_t>(width - filled), '-');
   std::string tail = last.size() > 40 ? last.substr(0, 37) + "..." : last;
@@ -35,24 +35,29 @@ void Progress::draw(const std::string& last) {
   last_draw_ = now;
 }
 
-void Progress::job_done(const std::string& student, const std::string& item, const std::string& verdict) {
+void Progress::step(const std::string& item, const std::string& verdict) {
   ++done_;
-  if (quiet_) return;
-  if (terminal_) {
-    // Redrawing more than ~20 times a second only costs time.
-    if (std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(50) || done_ == total_)
-      draw(student + " " + item);
-    return;
+  switch (mode_) {
+    case Mode::off: return;
+    case Mode::bar:
+      // Redrawing more than ~20 times a second only costs time.
+      if (std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(50) || done_ == total_)
+        draw(item);
+      return;
+    case Mode::lines:
+      os_ << (verdict.empty() ? "done" : verdict) << ": " << item << " (" << done_ << " of " << total_ << ")\n";
+      return;
   }
-  os_ << verdict << ": " << student << " / " << item << " (" << done_ << " of " << total_ << ")\n";
 }
 
 void Progress::finish() {
-  if (terminal_ && !quiet_) {
+  if (finished_) return;
+  finished_ = true;
+  if (mode_ == Mode::bar) {
     draw("");
     os_ << "\n";
   }
   os_.flush();
 }
 
-}  // namespace sc::grade
+}  // namespace sc

@@ -12,7 +12,6 @@ add_library(sc_grade STATIC
   grade_job.cpp
   scoring.cpp
   journal.cpp
-  progress.cpp
   grade_plan.cpp
   grade_run.cpp)
 target_link_libraries(sc_grade

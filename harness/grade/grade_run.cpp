@@ -18,7 +18,7 @@
 #include "grade/grade_plan.h"
 #include "grade/journal.h"
 #include "report/grade_report.h"
-#include "grade/progress.h"
+#include "core/progress.h"
 #include "grade/submission.h"
 #include "run/interrupt.h"
 #include "run/worker_pool.h"
@@ -156,8 +156,11 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   }
 
   const bool terminal = opt.progress < 0 ? ::isatty(STDOUT_FILENO) : opt.progress == 1;
-  Progress progress(out, terminal, static_cast<int>(jobs.size()), static_cast<int>(jobs.size() - todo.size()),
-                    opt.quiet);
+  const int already = static_cast<int>(jobs.size() - todo.size());
+  if (already > 0 && !opt.quiet)
+    out << "resuming: " << already << " of " << jobs.size() << " jobs already graded (journal)\n";
+  Progress progress(out, Progress::choose(terminal, opt.quiet, Progress::Mode::lines), static_cast<int>(jobs.size()),
+                    already);
   PoolOptions pool;
   pool.jobs = opt.jobs;
   pool.timeout_s = timeout;
@@ -197,8 +200,8 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
       err << format(make_error(journal_path, 0, 0, "grade-io", "cannot append to the journal: " + jerr)) << "\n";
       journal_failed = true;
     }
-    progress.job_done(subs[j.student].name, j.graded >= 0 ? r.name : "lint " + specs[k].exercise->name,
-                      verdict_name(r.verdict));
+    progress.step(subs[j.student].name + " / " + (j.graded >= 0 ? r.name : "lint " + specs[k].exercise->name),
+                  verdict_name(r.verdict));
   });
   progress.finish();
   if (!journal.sync(why))

@@ -1,6 +1,7 @@
 #include "image/compare.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -41,6 +42,15 @@ class Gate {
     }
     return true;
   }
+
+  // |a - b| of one channel as the comparator sees it: 0 for the same non-finite class, inf for NaN.
+  static double channel_diff(float a, float g) {
+    double d = same_class(a, g) ? 0.0 : std::fabs(static_cast<double>(a) - g);
+    return std::isnan(d) ? std::numeric_limits<double>::infinity() : d;
+  }
+
+  // A pixel that differs fails unless a pixel within the radius matches, both ways.
+  bool fails(int x, int y) const { return !matched_nearby(r_, x, y, g_) || !matched_nearby(g_, x, y, r_); }
 
   bool matched_nearby(const Image& a, int x, int y, const Image& b) const {
     for (int dy = -t_.radius; dy <= t_.radius; ++dy)
@@ -150,10 +160,9 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
       bool differs = false;
       for (int c = 0; c < C; ++c) {
         float a = r.at(x, y, c), g = golden.at(x, y, c);
-        double d = same_class(a, g) ? 0.0 : std::fabs(static_cast<double>(a) - g);
         // A finite render under a NaN golden: no number, so the largest difference
         // (NaN would reset the running maximum and hide the larger ones before it).
-        if (std::isnan(d)) d = std::numeric_limits<double>::infinity();
+        double d = Gate::channel_diff(a, g);
         if (std::isfinite(d)) sum_sq += d * d;
         if (!(d <= m.max_error)) {  // also catches inf in the golden
           m.max_error = d;
@@ -165,7 +174,7 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
       }
       if (!differs) continue;
       ++m.differing_pixels;
-      if (!gate.matched_nearby(r, x, y, golden) || !gate.matched_nearby(golden, x, y, r)) ++m.failing_pixels;
+      if (gate.fails(x, y)) ++m.failing_pixels;
     }
   m.rmse = std::sqrt(sum_sq / (static_cast<double>(W) * H * C));
   m.psnr = m.rmse > 0 ? 20.0 * std::log10(1.0 / m.rmse) : std::numeric_limits<double>::infinity();
@@ -177,6 +186,52 @@ Comparison compare_images(const Image& render, const Image& golden, const Tolera
      << ", channel " << "RGBA"[m.max_channel < 0 ? 0 : m.max_channel];
   out.message = os.str();
   out.outcome = m.failing_pixels <= m.allowed_failing ? CompareOutcome::pass : CompareOutcome::fail;
+  return out;
+}
+
+std::vector<PixelState> pixel_states(const Image& compared, const Image& golden, const Tolerance& tol) {
+  std::vector<PixelState> out;
+  if (compared.width != golden.width || compared.height != golden.height || compared.channels != golden.channels)
+    return out;
+  const int W = golden.width, H = golden.height, C = golden.channels;
+  out.assign(static_cast<size_t>(W) * H, PixelState::within);
+  Gate gate(compared, golden, tol);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      bool differs = false;
+      for (int c = 0; c < C && !differs; ++c) {
+        float g = golden.at(x, y, c);
+        differs = !(Gate::channel_diff(compared.at(x, y, c), g) <= gate.limit(g));
+      }
+      if (differs) out[static_cast<size_t>(y) * W + x] = gate.fails(x, y) ? PixelState::failing : PixelState::forgiven;
+    }
+  return out;
+}
+
+Image mask_image(const std::vector<PixelState>& states, const Image& golden) {
+  Image out(golden.width, golden.height, 4, 1.0f);
+  if (states.size() != static_cast<size_t>(golden.width) * golden.height) return out;
+  for (int y = 0; y < golden.height; ++y)
+    for (int x = 0; x < golden.width; ++x) {
+      float rgb[3];
+      switch (states[static_cast<size_t>(y) * golden.width + x]) {
+        case PixelState::failing: rgb[0] = 1.0f, rgb[1] = 0.0f, rgb[2] = 0.0f; break;
+        case PixelState::forgiven: rgb[0] = 1.0f, rgb[1] = 0.75f, rgb[2] = 0.0f; break;
+        case PixelState::within: {
+          float l = 0;
+          if (golden.channels >= 3) {
+            l = 0.2126f * golden.at(x, y, 0) + 0.7152f * golden.at(x, y, 1) + 0.0722f * golden.at(x, y, 2);
+          } else {
+            l = golden.at(x, y, 0);
+          }
+          if (!std::isfinite(l)) l = 0;
+          l = 0.08f + 0.25f * std::min(std::max(l, 0.0f), 1.0f);
+          rgb[0] = rgb[1] = rgb[2] = l;
+          break;
+        }
+      }
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = rgb[c];
+    }
   return out;
 }
 

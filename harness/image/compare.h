@@ -12,6 +12,7 @@
 #pragma once
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "core/tolerance.h"
@@ -41,6 +42,21 @@ struct Comparison {
 };
 
 Comparison compare_images(const Image& render, const Image& golden, const Tolerance& tol, bool golden_is_8bit);
+
+// The comparator's decision for each pixel, row-major: the very test that counts
+// CompareMetrics::failing_pixels (step 5 above), for reports that draw which pixels
+// broke the tolerance. `compared` is Comparison::compared (the render as compared).
+enum class PixelState : unsigned char {
+  within,    // every channel within the threshold
+  forgiven,  // differs, but matches a pixel within `radius` both ways (not counted)
+  failing,   // differs and not forgiven: counts against the limit
+};
+// Empty when the sizes or channel counts differ.
+std::vector<PixelState> pixel_states(const Image& compared, const Image& golden, const Tolerance& tol);
+
+// A picture of those states: failing pixels red, forgiven ones amber, the rest the
+// golden's luminance dimmed to a dark grey so the failures can be placed on the cube.
+Image mask_image(const std::vector<PixelState>& states, const Image& golden);
 
 // True when every pixel equals the first one (a blank or constant image).
 bool is_constant(const Image& img);

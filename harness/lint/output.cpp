@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/digest.h"
 #include "core/text_util.h"
 #include "lint/rule_registry.h"
 
@@ -37,7 +38,7 @@ std::vector<RuleInfo> all_rule_infos(bool include_tool_ids) {
 std::string format_report(const LintResult& r, Format f, const ReportOptions& o) {
   std::map<std::string, std::string> sources;
   switch (f) {
-    case Format::text: return format_text(r, sources) + format_summary(r) + "\n";
+    case Format::text: return format_text(r, sources, o.color) + format_summary(r) + "\n";
     case Format::json: return format_json(r);
     case Format::sarif: return format_sarif(r, o);
     case Format::github: return format_github(r, o);
@@ -46,10 +47,10 @@ std::string format_report(const LintResult& r, Format f, const ReportOptions& o)
   return "";
 }
 
-std::string format_text(const LintResult& r, std::map<std::string, std::string>& sources) {
+std::string format_text(const LintResult& r, std::map<std::string, std::string>& sources, bool color) {
   std::string out;
   for (const auto& d : r.diagnostics) {
-    out += format(d) + "\n";
+    out += format(d, color) + "\n";
     if (d.file.empty() || d.line <= 0) continue;
     auto it = sources.find(d.file);
     if (it == sources.end()) {
@@ -57,7 +58,7 @@ std::string format_text(const LintResult& r, std::map<std::string, std::string>&
       read_text_file(d.file, text);
       it = sources.emplace(d.file, text).first;
     }
-    out += caret_excerpt(d, it->second);
+    out += caret_excerpt(d, it->second, color);
   }
   return out;
 }
@@ -161,6 +162,8 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
   }
   json results = json::array();
   json notifications = json::array();
+  std::map<std::string, std::string> sources;
+  std::map<std::string, int> occurrences;
   for (const auto& d : r.diagnostics) {
     if (d.file.empty()) {
       // Code scanning wants a location on every result; tool-level problems (no file)
@@ -180,13 +183,33 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
       json artifact;
       if (!rel.empty() && rel[0] == '/') artifact = {{"uri", "file://" + uri_encode(rel)}};
       else artifact = {{"uri", uri_encode(rel)}, {"uriBaseId", "%SRCROOT%"}};
-      json phys = {{"artifactLocation", artifact}};
-      if (d.line > 0) {
-        json region = {{"startLine", d.line}};
-        if (d.column > 0) region["startColumn"] = d.column;
-        phys["region"] = region;
-      }
+      // Every result has a region (code scanning places none without one): a finding
+      // with no line of its own points at line 1 and says so.
+      json region = {{"startLine", d.line > 0 ? d.line : 1}};
+      if (d.line > 0 && d.column > 0) region["startColumn"] = d.column;
+      if (d.line <= 0) res["message"]["text"] = d.message + " (reported at line 1: the finding has no line of its own)";
+      json phys = {{"artifactLocation", artifact}, {"region", region}};
       res["locations"] = json::array({{{"physicalLocation", phys}}});
+      // A fingerprint that survives lines moving: the rule, the file, the text of the
+      // line (whitespace trimmed) and which occurrence of that key it is.
+      std::string line_text;
+      if (d.line > 0) {
+        auto src = sources.find(d.file);
+        if (src == sources.end()) {
+          std::string text;
+          read_text_file(d.file, text);
+          src = sources.emplace(d.file, std::move(text)).first;
+        }
+        size_t at = 0;
+        for (int l = 1; l < d.line && at != std::string::npos; ++l) {
+          at = src->second.find('\n', at);
+          if (at != std::string::npos) ++at;
+        }
+        if (at != std::string::npos) line_text = trim(src->second.substr(at, src->second.find('\n', at) - at));
+      }
+      std::string key = res["ruleId"].get<std::string>() + '\0' + rel + '\0' + line_text;
+      key += '\0' + std::to_string(occurrences[key]++);
+      res["partialFingerprints"] = {{"shadercheck/v1", digest_of(key.data(), key.size()).hex()}};
     }
     results.push_back(res);
   }

@@ -31,10 +31,11 @@ struct ReportOptions {
   Severity fail_on = Severity::error;
   std::string root;       // repository root for SARIF / GitHub paths ("" = find it: $GITHUB_WORKSPACE, .git, cwd)
   std::string tool_version = "0.1.0";
+  bool color = false;     // text: SGR colours (the CLI decides: --color, NO_COLOR, a terminal)
 };
 
 std::string format_report(const LintResult& r, Format f, const ReportOptions& options);
-std::string format_text(const LintResult& r, std::map<std::string, std::string>& sources);
+std::string format_text(const LintResult& r, std::map<std::string, std::string>& sources, bool color = false);
 std::string format_summary(const LintResult& r);  // "2 errors, 1 warning ... (1 suppressed)"
 std::string format_json(const LintResult& r);
 std::string format_sarif(const LintResult& r, const ReportOptions& options);

@@ -7,20 +7,34 @@
 
 namespace sc {
 
-void print_case_line(std::ostream& os, const CaseResult& r, int index, int total, std::set<std::string>* seen) {
+namespace {
+
+// The verdict label, green when it is not a failure and red when it is (with colour).
+std::string label(Verdict v, bool color) {
+  const VerdictInfo& info = verdict_info(v);
+  if (!color) return info.label;
+  return std::string(info.is_failure ? "\x1b[1;31m" : "\x1b[1;32m") + info.label + "\x1b[0m";
+}
+
+}  // namespace
+
+void print_case_line(std::ostream& os, const CaseResult& r, int index, int total, std::set<std::string>* seen,
+                     const ConsoleStyle& style) {
   char t[32];
   std::snprintf(t, sizeof(t), "%.1f ms", r.time_ms);
-  os << verdict_info(r.verdict).label << ": " << r.name << " (" << index << " of " << total << ") [" << t << "]";
+  os << label(r.verdict, style.color) << ": " << r.name << " (" << index << " of " << total << ") [" << t << "]";
   if (r.verdict != Verdict::pass && !r.message.empty()) os << "\n    " << r.message;
   os << "\n";
+  if (!style.diagnostics) return;
   for (const auto& d : r.diagnostics) {
     std::string line = format(d);
     if (seen && d.severity != Severity::error && !seen->insert(line).second) continue;
-    os << "    " << line << "\n";
+    os << "    " << (style.color ? format(d, true) : line) << "\n";
   }
 }
 
-void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s) {
+void print_summary(std::ostream& os, const std::vector<CaseResult>& results, const Summary& s,
+                   const ConsoleStyle& style) {
   bool header = false;
   for (const auto& r : results) {
     if (!is_failure(r.verdict)) continue;
@@ -28,7 +42,7 @@ void print_summary(std::ostream& os, const std::vector<CaseResult>& results, con
       os << "\nCases that did not pass:\n";
       header = true;
     }
-    os << "  " << verdict_info(r.verdict).label << ": " << r.name << " (" << r.file << ")\n";
+    os << "  " << label(r.verdict, style.color) << ": " << r.name << " (" << r.file << ")\n";
   }
   os << "\n";
   for (const VerdictInfo& info : kVerdicts) {

@@ -140,6 +140,10 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   std::vector<CaseResult> results(specs.size());
   PoolRun ran = run_pool(specs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     results[i] = std::move(r);
+    for (const ObjectSpec& o : specs[i].objects)
+      for (const std::string* f : {&o.shaders.vertex, &o.shaders.fragment})
+        if (std::find(results[i].shaders.begin(), results[i].shaders.end(), *f) == results[i].shaders.end())
+          results[i].shaders.push_back(*f);
     results[i].diagnostics.insert(results[i].diagnostics.end(), lint_findings[i].begin(), lint_findings[i].end());
     on_done(results[i], ++finished, total);
   });

@@ -30,6 +30,16 @@ struct CasePhases {
   double write = 0;     // --out images, bless
 };
 
+// --html: the images a worker wrote for the report, as paths relative to the
+// report's folder ("" = not written). Files, never pixels, cross the worker pipe.
+struct CaseImages {
+  std::string render;  // the render as a PNG (quantised; an EXR golden's render clamped for display)
+  std::string golden;  // the golden it was compared with (not-passing cases)
+  std::string diff;    // amplified |render - golden|
+  std::string mask;    // the comparator's failing pixels (image/compare.h pixel_states)
+  bool empty() const { return render.empty() && golden.empty() && diff.empty() && mask.empty(); }
+};
+
 struct CaseResult {
   std::string name;
   std::string file;
@@ -41,6 +51,8 @@ struct CaseResult {
   double time_ms = 0;            // wall time as the parent measured it
   std::vector<std::string> written;  // files written (renders, diffs, goldens)
   std::string renderer;          // GL_RENDERER; GL_VERSION
+  CaseImages images;             // --html
+  std::vector<std::string> shaders;  // the case's shader files (filled in the parent from the case file)
 };
 
 struct Summary {

@@ -65,9 +65,10 @@ CaseResult CaseRunner::run(const CaseSpec& spec, const std::string& out_stem) {
 
   Image image;
   if (draw_case(renderer_, spec, MainSources{}, image, r)) {
+    const std::string stem = out_stem.empty() ? safe_file_stem(spec.name) : out_stem;
     switch (options_.mode) {
-      case RunMode::check: check(spec, image, out_stem.empty() ? safe_file_stem(spec.name) : out_stem, r); break;
-      case RunMode::bless: bless(spec, image, r); break;
+      case RunMode::check: check(spec, image, stem, r); break;
+      case RunMode::bless: bless(spec, image, stem, r); break;
       case RunMode::render: {
         auto t0 = Clock::now();
         std::string why;
@@ -104,6 +105,7 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, const std::str
   r.message = m.message;
   if (m.has_problem) {
     r.diagnostics.push_back(m.problem);
+    write_report_images(spec, render, m, out_stem, false, r);
     return;
   }
   if (m.by_digest) {
@@ -114,6 +116,33 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, const std::str
     r.metrics = metrics_of(m.comparison);
   }
   write_outputs(render, m, m.chosen >= 0 ? &candidates[m.chosen] : nullptr, out_stem, r);
+  write_report_images(spec, render, m, out_stem, r.verdict == Verdict::pass, r);
+}
+
+void CaseRunner::write_report_images(const CaseSpec& spec, const Image& render, const GoldenMatch& m,
+                                     const std::string& out_stem, bool passed, CaseResult& r) {
+  if (options_.report_dir.empty()) return;
+  auto t0 = Clock::now();
+  const fs::path dir = fs::path(options_.report_dir) / "images";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::string why;
+  auto put = [&](const std::string& suffix, const Image& img, std::string& field) {
+    const std::string name = out_stem + suffix + ".png";
+    if (write_image((dir / name).string(), img, why)) field = "images/" + name;
+  };
+  put("", render, r.images.render);
+  const Comparison& c = m.comparison;
+  if (!passed && m.golden) {
+    const Image& golden = *m.golden;
+    put(".golden", golden, r.images.golden);
+    if (c.compared.width > 0 && golden.width == c.compared.width && golden.height == c.compared.height &&
+        golden.channels == c.compared.channels) {
+      put(".diff", amplified_difference(c.compared, golden, 8.0f), r.images.diff);
+      put(".mask", mask_image(pixel_states(c.compared, golden, spec.tolerance), golden), r.images.mask);
+    }
+  }
+  r.phases.write += ms_since(t0);
 }
 
 void CaseRunner::write_outputs(const Image& render, const GoldenMatch& m, const GoldenCandidate* golden,
@@ -143,7 +172,7 @@ void CaseRunner::write_outputs(const Image& render, const GoldenMatch& m, const 
   r.phases.write = ms_since(t0);
 }
 
-void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r) {
+void CaseRunner::bless(const CaseSpec& spec, const Image& render, const std::string& out_stem, CaseResult& r) {
   if (spec.golden.empty()) {
     r.verdict = Verdict::error;
     r.message = "the case names no golden file to write (add `golden: ../golden/NAME.png`)";
@@ -167,6 +196,8 @@ void CaseRunner::bless(const CaseSpec& spec, const Image& render, CaseResult& r)
   for (const GoldenCandidate& g : candidates)
     if (fs::exists(g.path, ec)) present.push_back(g);
   GoldenMatch m = match_goldens(spec, present, render, goldens_);
+  // --html: the new render, and what it replaces (before the golden is overwritten).
+  write_report_images(spec, render, m, out_stem, present.empty() || m.verdict == Verdict::pass, r);
   if (!present.empty() && m.verdict == Verdict::pass) {
     r.verdict = Verdict::pass;
     r.message = m.comparison.exact ? "golden unchanged (identical)"

@@ -24,6 +24,7 @@ struct RunOptions {
   std::string out_dir;        // check: write STEM.png (render) and, on failure, STEM.diff.png here
   std::string render_output;  // render: the file to write (.png or .exr)
   std::string cache_dir;      // golden digests across runs (GoldenDigests); "" = this worker only
+  std::string report_dir;     // check, bless: --html DIR: write the report's images under DIR/images
 };
 
 // The verdict a case's `expect:` mark turns `r` into, on a renderer with this
@@ -45,10 +46,14 @@ class CaseRunner {
 
  private:
   void check(const CaseSpec& spec, const Image& render, const std::string& out_stem, CaseResult& r);
-  void bless(const CaseSpec& spec, const Image& render, CaseResult& r);
+  void bless(const CaseSpec& spec, const Image& render, const std::string& out_stem, CaseResult& r);
   // --out: the render always, the golden beside it, and the amplified difference on failure.
   void write_outputs(const Image& render, const GoldenMatch& match, const GoldenCandidate* golden,
                      const std::string& out_stem, CaseResult& r);
+  // --html: the render as a PNG always; the golden, the difference and the failing-pixel
+  // mask when the render does not pass against it.
+  void write_report_images(const CaseSpec& spec, const Image& render, const GoldenMatch& match,
+                           const std::string& out_stem, bool passed, CaseResult& r);
 
   Renderer& renderer_;
   RunOptions options_;

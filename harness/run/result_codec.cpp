@@ -74,6 +74,7 @@ std::string encode_result(const CaseResult& r) {
   w.pod<uint64_t>(r.written.size());
   for (const std::string& f : r.written) w.str(f);
   w.str(r.renderer);
+  for (const std::string* f : {&r.images.render, &r.images.golden, &r.images.diff, &r.images.mask}) w.str(*f);
   return w.take();
 }
 
@@ -113,7 +114,10 @@ bool decode_result(const std::string& bytes, CaseResult& out, std::string& error
     if (!rd.str(f)) return bad("files");
     r.written.push_back(std::move(f));
   }
-  if (!rd.str(r.renderer) || !rd.done()) return bad("trailer");
+  if (!rd.str(r.renderer)) return bad("renderer");
+  for (std::string* f : {&r.images.render, &r.images.golden, &r.images.diff, &r.images.mask})
+    if (!rd.str(*f)) return bad("images");
+  if (!rd.done()) return bad("trailer");
   out = std::move(r);
   return true;
 }

@@ -27,3 +27,6 @@ target_link_libraries(unit_mesa_log_test PRIVATE sc_render sc_core GTest::gtest_
 
 sc_unit_test(unit_verdict_codec_test verdict_codec_test.cpp)
 target_link_libraries(unit_verdict_codec_test PRIVATE sc_run sc_core GTest::gtest_main)
+
+sc_unit_test(unit_wiring_test wiring_test.cpp)
+target_link_libraries(unit_wiring_test PRIVATE sc_report sc_image sc_render sc_binding sc_cases sc_core GTest::gtest_main)

@@ -62,6 +62,7 @@ CaseResult sample() {
   r.time_ms = 12.5;
   r.written = {"out/a.png", "out/a.diff.png"};
   r.renderer = "llvmpipe; 4.5";
+  r.images = {"images/a.png", "images/a.golden.png", "images/a.diff.png", "images/a.mask.png"};
   return r;
 }
 
@@ -81,6 +82,10 @@ TEST(ResultCodec, RoundTripsEveryField) {
   EXPECT_EQ(back.phases.draw, 0.5);
   EXPECT_EQ(back.written, r.written);
   EXPECT_EQ(back.renderer, r.renderer);
+  EXPECT_EQ(back.images.render, r.images.render);
+  EXPECT_EQ(back.images.golden, r.images.golden);
+  EXPECT_EQ(back.images.diff, r.images.diff);
+  EXPECT_EQ(back.images.mask, r.images.mask);
 }
 
 TEST(ResultCodec, CutOrCorruptMessagesAreRejectedNotTrusted) {
