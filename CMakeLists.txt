@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(shadercheck VERSION 0.1.0 LANGUAGES CXX)
+project(shadercheck VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,6 +34,8 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
 
 add_subdirectory(harness)
+# install(), the CMake package (find_package(shadercheck)) and the .deb (cpack).
+include(cmake/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

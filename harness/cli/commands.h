@@ -34,7 +34,8 @@ std::string verdicts_markdown();
 std::string exit_status_markdown();
 // The exit-status part of a command's --help.
 std::string exit_status_footer();
-inline constexpr const char* kVersion = "0.2.0";
+// The project's version (CMakeLists.txt project(VERSION), also the .deb's).
+inline constexpr const char* kVersion = SHADERCHECK_VERSION;
 
 // Handlers, one per command, each in cli/cmd_<name>.cpp.
 [[gnu::weak]] int cmd_lint(int argc, char** argv);
