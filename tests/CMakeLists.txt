@@ -4,16 +4,44 @@ include(GoogleTest)
 add_executable(run_tests run/worker_pool_test.cpp run/case_runner_test.cpp run/golden_match_test.cpp)
 target_link_libraries(run_tests PRIVATE sc_run GTest::gtest_main)
 target_compile_definitions(run_tests PRIVATE SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(run_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(run_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 foreach(dir unit lint accuracy grade)
   add_subdirectory(${dir})
 endforeach()
+# ctest -L unit|lint|accuracy|grade: each folder's tests carry its label (a
+# directory's LABELS apply to every test in it, discovered gtests included). The
+# tests of this folder get theirs where they are added: run.* unit, e2e.* e2e,
+# browser.* browser, ci.* ci, install.* install (the last three also e2e).
+set_property(DIRECTORY unit PROPERTY LABELS unit)
+set_property(DIRECTORY lint PROPERTY LABELS lint)
+set_property(DIRECTORY accuracy PROPERTY LABELS accuracy)
+set_property(DIRECTORY grade PROPERTY LABELS grade)
 
 # End to end through the real CLI, OSMesa and the shipped files.
 # Through the real front end, which execs shadercheck-engine for the rendering commands.
 set(E2E_ENV "SHADERCHECK=$<TARGET_FILE:shadercheck>;SOURCE_DIR=${CMAKE_SOURCE_DIR};MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache;SHADERCHECK_CACHE_DIR=${CMAKE_BINARY_DIR}/shadercheck-cache")
-foreach(t shipped_cases_pass order_independence broken_shaders hang_timeout case_file_errors bless_and_render reports cross_check interrupted_run hostile_inputs)
+foreach(t shipped_cases_pass order_independence broken_shaders hang_timeout case_file_errors bless_and_render reports cross_check interrupted_run hostile_inputs cli_wiring)
   add_test(NAME e2e.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}.sh)
-  set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 300)
+  set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV};BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300 LABELS e2e)
 endforeach()
+
+# Where users look: the HTML report in headless chromium, CI and editor wiring, and
+# the installed package (install prefix + find_package, the .deb). A test whose tool
+# is missing exits 77 (SKIP) and says how to get it; scripts/deps.txt installs them.
+set(WIRING_ENV "${E2E_ENV};BUILD_DIR=${CMAKE_BINARY_DIR}")
+add_test(NAME browser.html_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/html_report.sh)
+set_tests_properties(browser.html_report PROPERTIES ENVIRONMENT "${WIRING_ENV};SHOT_DIR=${CMAKE_BINARY_DIR}"
+                     TIMEOUT 300 LABELS "browser;e2e" SKIP_RETURN_CODE 77)
+foreach(t problem_matcher sarif action pre_commit)
+  add_test(NAME ci.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/${t}.sh)
+  set_tests_properties(ci.${t} PROPERTIES ENVIRONMENT "${WIRING_ENV}" TIMEOUT 300 LABELS "ci;e2e" SKIP_RETURN_CODE 77)
+endforeach()
+foreach(t downstream deb)
+  add_test(NAME install.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/${t}.sh)
+  set_tests_properties(install.${t} PROPERTIES ENVIRONMENT "${WIRING_ENV}" TIMEOUT 600 LABELS "install;e2e"
+                       SKIP_RETURN_CODE 77)
+endforeach()
+# Both install into their own temporary trees, but cpack and `cmake --install` read the
+# same build tree: one at a time.
+set_tests_properties(install.downstream install.deb PROPERTIES RESOURCE_LOCK build_tree_install)
