@@ -75,8 +75,12 @@ TEST(Formats, SarifRequiredFields) {
   EXPECT_EQ(loc["artifactLocation"]["uriBaseId"], "%SRCROOT%");
   EXPECT_EQ(loc["region"]["startLine"], 3);
   EXPECT_EQ(loc["region"]["startColumn"], 7);
-  // No line: no region (SARIF regions start at line 1). No column: no startColumn.
-  EXPECT_FALSE(results[1]["locations"][0]["physicalLocation"].contains("region"));
+  // No line: a region at line 1 all the same (code scanning places no result without one),
+  // and the message says so. No column: no startColumn.
+  EXPECT_EQ(results[1]["locations"][0]["physicalLocation"]["region"]["startLine"], 1);
+  EXPECT_FALSE(results[1]["locations"][0]["physicalLocation"]["region"].contains("startColumn"));
+  EXPECT_NE(results[1]["message"]["text"].get<std::string>().find("reported at line 1"), std::string::npos);
+  for (const auto& res : results) EXPECT_TRUE(res["partialFingerprints"].contains("shadercheck/v1"));
   EXPECT_EQ(results[1]["level"], "error");
   EXPECT_FALSE(results[2]["locations"][0]["physicalLocation"]["region"].contains("startColumn"));
   EXPECT_EQ(results[2]["level"], "note");
