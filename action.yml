@@ -51,9 +51,16 @@ runs:
           sudo apt-get update -q
           sudo apt-get install -y -q --no-install-recommends "$(realpath "$SC_DEB")"
         else
-          # scripts/setup.sh installs the build's Debian/Ubuntu packages (deps.txt) and builds into build/.
-          sudo "$GITHUB_ACTION_PATH/scripts/setup.sh"
-          sudo cmake --install "$GITHUB_ACTION_PATH/build" --prefix /usr/local
+          # The build's packages: scripts/deps.txt up to its test-tools part (no browser,
+          # no pre-commit on the runner), then a build without the test suite.
+          src=$GITHUB_ACTION_PATH
+          mapfile -t pkgs < <(sed -n '/^# Packaging and wiring/q; /^[^#]/p' "$src/scripts/deps.txt")
+          sudo apt-get update -q
+          sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${pkgs[@]}" help2man
+          build=$RUNNER_TEMP/shadercheck-build
+          cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -Wno-dev
+          cmake --build "$build"
+          sudo cmake --install "$build" --prefix /usr/local
         fi
         shadercheck --version
         echo "::add-matcher::$GITHUB_ACTION_PATH/editors/problem-matcher.json"

@@ -74,7 +74,7 @@ std::string top_level_help(const char* program) {
      << "       " << program << " -V | --version\n\ncommands:\n";
   for (const CommandInfo& c : kCommands) {
     std::string name = c.name;
-    os << "  " << name << std::string(name.size() < 14 ? 14 - name.size() : 1, ' ') << c.summary << "\n";
+    os << "  " << name << std::string(name.size() < 16 ? 16 - name.size() : 2, ' ') << c.summary << "\n";
   }
   os << "\nexit status:\n";
   for (const ExitStatusInfo& e : kExitStatuses) {
