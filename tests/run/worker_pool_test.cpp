@@ -145,21 +145,22 @@ int children_of_this_process() {
   return n;
 }
 
-int g_polls = 0;
-int poll_fails_after_two(pollfd* fds, nfds_t n, int timeout) {
-  if (++g_polls > 2) {
+// poll() that fails once nothing has happened for a second: the quick jobs are
+// answered, then the pool meets the error with the hanging ones still running.
+int poll_fails_when_idle(pollfd* fds, nfds_t n, int timeout) {
+  int rc = ::poll(fds, n, timeout < 0 || timeout > 1000 ? 1000 : timeout);
+  if (rc == 0) {
     errno = EBADF;
     return -1;
   }
-  return ::poll(fds, n, timeout);
+  return rc;
 }
 
 TEST(WorkerPool, PollFailureReportsEveryUnfinishedJobAndLeavesNoWorker) {
-  g_polls = 0;
   PoolOptions opt;
   opt.jobs = 2;
   opt.timeout_s = 30;
-  opt.poll_fn = poll_fails_after_two;
+  opt.poll_fn = poll_fails_when_idle;
   std::map<size_t, CaseResult> got;
   auto t0 = std::chrono::steady_clock::now();
   run_pool(
@@ -183,7 +184,9 @@ TEST(WorkerPool, PollFailureReportsEveryUnfinishedJobAndLeavesNoWorker) {
       EXPECT_NE(r.message.find("poll"), std::string::npos) << r.message;
     }
   }
-  EXPECT_GE(errors, 8);
+  EXPECT_EQ(errors, 8);
+  EXPECT_EQ(got[0].verdict, Verdict::pass);
+  EXPECT_EQ(got[1].verdict, Verdict::pass);
   EXPECT_EQ(children_of_this_process(), 0);
   EXPECT_TRUE(no_children_left());
 }
