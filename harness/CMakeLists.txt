@@ -64,6 +64,7 @@ target_link_libraries(sc_report PUBLIC sc_core sc_result nlohmann_json::nlohmann
 
 add_library(sc_run STATIC
   run/draw_case.cpp
+  run/vertex_inputs.cpp
   run/case_runner.cpp
   run/golden_digests.cpp
   run/golden_match.cpp

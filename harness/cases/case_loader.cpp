@@ -263,7 +263,7 @@ class Reader : public YamlReader {
   }
 
   void object(const YAML::Node& n, const std::string& key_path, ObjectSpec& o, bool main) {
-    static const std::vector<std::string> keys = {"name", "shaders", "model", "uniforms"};
+    static const std::vector<std::string> keys = {"name", "shaders", "model", "uniforms", "aliases"};
     if (!main && !check_map(n, key_path, keys)) return;
     if (!main && n["name"]) o.name = n["name"].Scalar();
     if (YAML::Node s = n["shaders"])
@@ -273,6 +273,25 @@ class Reader : public YamlReader {
     if (YAML::Node m = n["model"]) transform(m, key_path.empty() ? "model" : key_path + ".model", o.model);
     if (YAML::Node u = n["uniforms"]) {
       if (!u.IsNull()) uniforms(u, key_path.empty() ? "uniforms" : key_path + ".uniforms", "", o.uniforms);
+    }
+    if (YAML::Node a = n["aliases"]) aliases(a, key_path.empty() ? "aliases" : key_path + ".aliases", o);
+  }
+
+  // aliases: {name: other}: both GLSL uniform names, neither empty nor the same.
+  void aliases(const YAML::Node& n, const std::string& key_path, ObjectSpec& o) {
+    if (!n.IsMap()) {
+      error(n, key_path, "expected a mapping of uniform names (lightPos: light.position), got " + describe(n),
+            "case-type");
+      return;
+    }
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node& k = it->first;
+      const YAML::Node& v = it->second;
+      if (!k.IsScalar() || k.Scalar().empty() || !v.IsScalar() || v.Scalar().empty() || k.Scalar() == v.Scalar()) {
+        error(v, key_path, "an alias maps one uniform name to another, different one", "case-value");
+        continue;
+      }
+      o.aliases.push_back({k.Scalar(), v.Scalar()});
     }
   }
 
@@ -450,7 +469,7 @@ bool is_known_config_file(const std::string& path) {
 
 const std::vector<std::string>& case_top_level_keys() {
   static const std::vector<std::string> keys = {"name",    "description", "shaders", "size",   "camera",
-                                                "model",   "uniforms",    "objects", "clear",  "golden",
+                                                "model",   "uniforms",    "aliases", "objects", "clear",  "golden",
                                                 "alternates", "tolerance", "expect", "requires"};
   return keys;
 }

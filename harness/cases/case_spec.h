@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/tolerance.h"
@@ -58,6 +59,13 @@ struct ObjectSpec {
   ShaderPaths shaders;
   Transform model;
   std::vector<UniformValue> uniforms;
+  // `aliases: {lightPos: light.position}`: an active uniform named like a key that
+  // the case does not bind takes the value bound to the other name (the lab's
+  // handout spells some uniforms two ways); neither name is then "unused".
+  std::vector<std::pair<std::string, std::string>> aliases;
+  // The case file's own shaders when `run --vertex/--fragment` replaced `shaders`
+  // (empty otherwise): the reference that `run --explain` compares against.
+  ShaderPaths own;
 };
 
 // A further accepted golden. `renderer`, when set, limits it to renderers whose

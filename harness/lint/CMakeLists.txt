@@ -24,6 +24,7 @@ add_library(sc_lint STATIC
   rules/unused_uniform.cpp
   rules/reflect_light_direction.cpp
   rules/normal_matrix.cpp
+  rules/vertex_input_location.cpp
   rules/interface_input_not_written.cpp
   rules/interface_mismatch.cpp
   rules/unused_vertex_output.cpp

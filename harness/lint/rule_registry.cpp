@@ -20,6 +20,7 @@ std::vector<std::unique_ptr<Rule>> make_all_rules() {
   // Lighting heuristics
   r.push_back(make_reflect_light_direction_rule());
   r.push_back(make_normal_matrix_rule());
+  r.push_back(make_vertex_input_location_rule());
   // Vertex/fragment interface (pairs)
   r.push_back(make_interface_input_not_written_rule());
   r.push_back(make_interface_mismatch_rule());

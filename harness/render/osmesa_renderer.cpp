@@ -294,6 +294,18 @@ class OsmesaRenderer final : public Renderer {
       p.locations[n] = loc;
       out.uniforms.push_back(ActiveUniform{n, glsl_type_from_name(gl_type_name(type)), size});
     }
+    GLint inputs = 0;
+    glGetProgramiv(prog, GL_ACTIVE_ATTRIBUTES, &inputs);
+    for (GLint i = 0; i < inputs; ++i) {
+      char name[512];
+      GLsizei len = 0;
+      GLint size = 0;
+      GLenum type = 0;
+      glGetActiveAttrib(prog, static_cast<GLuint>(i), sizeof(name), &len, &size, &type, name);
+      std::string n(name, static_cast<size_t>(len));
+      if (n.compare(0, 3, "gl_") == 0) continue;
+      out.attributes.push_back(ActiveAttribute{n, glGetAttribLocation(prog, n.c_str())});
+    }
     out.id = static_cast<int>(programs_.size());
     programs_.push_back(std::move(p));
     return out;

@@ -24,6 +24,13 @@ struct ActiveUniform {
   int array_size = 1;
 };
 
+// A vertex input of a linked program and the location the linker gave it
+// (GL's active attributes; built-ins like gl_VertexID are left out).
+struct ActiveAttribute {
+  std::string name;
+  int location = -1;
+};
+
 struct ShaderSource {
   std::string path;    // used to map compiler messages back to the user's file
   std::string text;
@@ -35,6 +42,7 @@ struct ProgramBuild {
   int id = -1;                        // handle for Draw::program when ok
   Diagnostics diagnostics;            // compiler and linker messages, on the user's files
   std::vector<ActiveUniform> uniforms;
+  std::vector<ActiveAttribute> attributes;  // after link: which inputs read which location
 };
 
 // One value for one uniform location (or a whole array starting at `name`).

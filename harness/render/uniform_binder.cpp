@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -105,12 +106,56 @@ std::string value_fit_error(const UniformValue& value, const GlslType& type, int
   return kind_error(value, type);
 }
 
+namespace {
+
+// Lower case, letters and digits only, abbreviations spelt out per word.
+std::string canonical_uniform(const std::string& name) {
+  static const std::pair<const char*, const char*> kWords[] = {
+      {"pos", "position"}, {"dir", "direction"}, {"col", "color"},   {"colour", "color"}, {"norm", "normal"},
+      {"amb", "ambient"},  {"diff", "diffuse"},  {"spec", "specular"}, {"mat", "material"}, {"shine", "shininess"}};
+  // Split into words at '.', '_', '[', ']' and lower-to-upper changes (lightPos -> light, pos).
+  std::vector<std::string> words;
+  std::string w;
+  for (size_t i = 0; i < name.size(); ++i) {
+    char c = name[i];
+    bool sep = !std::isalnum(static_cast<unsigned char>(c));
+    bool camel = std::isupper(static_cast<unsigned char>(c)) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]));
+    if ((sep || camel) && !w.empty()) words.push_back(w), w.clear();
+    if (!sep) w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  if (!w.empty()) words.push_back(w);
+  std::string out;
+  for (std::string& x : words) {
+    for (const auto& [abbr, full] : kWords)
+      if (x == abbr) x = full;
+    out += x;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool uniform_names_alike(const std::string& a, const std::string& b) {
+  return a != b && canonical_uniform(a) == canonical_uniform(b);
+}
+
+std::string likely_uniform(const std::string& name, const std::vector<std::string>& candidates) {
+  for (const std::string& c : candidates)
+    if (uniform_names_alike(name, c)) return c;
+  return closest_match(name, candidates);
+}
+
 Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
                       const BuiltinUniforms& builtins, const std::string& case_file,
-                      const std::string& program_label) {
+                      const std::string& program_label,
+                      const std::vector<std::pair<std::string, std::string>>& aliases) {
   Binding out;
   std::vector<bool> used(values.size(), false);
   std::vector<std::string> active_names;
+  struct Unbound {
+    std::string name, type;
+  };
+  std::vector<Unbound> unbound;
 
   for (const ActiveUniform& a : active) {
     std::string base = array_base(a);
@@ -164,19 +209,41 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
         bound = true;
       }
     }
-    if (!bound && !matched && a.type.base != GlslBase::other) {
-      out.diagnostics.push_back(make_warning(
-          case_file, 0, 0, "unbound-uniform",
-          "'" + (a.array_size > 1 ? base : a.name) + "' (" + a.type.name +
-              ") is used by " + program_label + " but the case does not bind it; it stays 0"));
+    if (!bound && !matched) {
+      // The same thing under the handout's other name (aliases: {lightPos: light.position}).
+      for (const auto& [x, y] : aliases) {
+        const std::string* other = a.name == x ? &y : a.name == y ? &x : nullptr;
+        if (!other) continue;
+        for (size_t i = 0; i < values.size() && !bound; ++i) {
+          if (values[i].name != *other || !value_fit_error(values[i], a.type, a.array_size).empty()) continue;
+          used[i] = true;
+          std::copy(values[i].values.begin(), values[i].values.end(), setting.values.begin());
+          bound = true;
+        }
+      }
     }
+    if (!bound && !matched && a.type.base != GlslBase::other)
+      unbound.push_back({a.array_size > 1 ? base : a.name, a.type.name});
     if (a.type.base != GlslBase::other) out.settings.push_back(std::move(setting));
+  }
+
+  // What the case sets that nothing read: the likely meaning of an unbound uniform.
+  std::vector<std::string> unused_names;
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!used[i]) unused_names.push_back(values[i].name);
+  for (const Unbound& u : unbound) {
+    std::string hint = likely_uniform(u.name, unused_names);
+    out.diagnostics.push_back(make_warning(
+        case_file, 0, 0, "unbound-uniform",
+        "'" + u.name + "' (" + u.type + ") is used by " + program_label +
+            " but the case does not bind it; it stays 0" +
+            (hint.empty() ? "" : "; the case sets '" + hint + "': did you mean '" + hint + "'?")));
   }
 
   for (size_t i = 0; i < values.size(); ++i) {
     if (used[i]) continue;
     const UniformValue& v = values[i];
-    std::string hint = closest_match(v.name, active_names);
+    std::string hint = likely_uniform(v.name, active_names);
     out.diagnostics.push_back(make_warning(
         case_file, v.pos.line, v.pos.column, "unused-binding",
         v.key_path + ": '" + v.name + "' is not an active uniform of " + program_label +

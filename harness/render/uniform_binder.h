@@ -28,9 +28,24 @@ struct Binding {
 
 // `case_file` locates diagnostics about values; `program_label` names the program
 // in warnings about uniforms nothing binds (e.g. "shaders/phong.frag").
+// `aliases` (a case's `aliases:`) are pairs of names for one thing: an active
+// uniform named like one side that nothing binds takes the other side's value.
+// An active uniform nothing binds gets a "did you mean" naming the case's unused
+// value it most likely is (lightPos for light.position, by uniform_names_alike).
 Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
                       const BuiltinUniforms& builtins, const std::string& case_file,
-                      const std::string& program_label);
+                      const std::string& program_label,
+                      const std::vector<std::pair<std::string, std::string>>& aliases = {});
+
+// True when two uniform names say the same thing in different spellings: equal
+// once lower-cased, stripped of '.', '_' and digits-free separators, with the
+// usual abbreviations spelt out (pos/position, dir/direction, col/colour/color,
+// norm/normal, amb/ambient, diff/diffuse, spec/specular): lightPos ~ light.position.
+bool uniform_names_alike(const std::string& a, const std::string& b);
+
+// The candidate `name` most likely means: one alike (above), else the closest by
+// edit distance (closest_match); "" when none is close.
+std::string likely_uniform(const std::string& name, const std::vector<std::string>& candidates);
 
 // Checks one YAML value against one GLSL type; returns "" when it fits, else why
 // not ("a list of 4 numbers, but vec3 needs 3"). `array_size` > 1 allows a

@@ -84,6 +84,7 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   }
   if (has_errors(out.problems)) return out;
   for (CaseSpec& s : specs) {
+    if (!options.vertex_override.empty() || !options.fragment_override.empty()) s.objects[0].own = s.objects[0].shaders;
     if (!options.vertex_override.empty()) s.objects[0].shaders.vertex = options.vertex_override;
     if (!options.fragment_override.empty()) s.objects[0].shaders.fragment = options.fragment_override;
   }

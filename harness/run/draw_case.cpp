@@ -8,6 +8,7 @@
 #include "image/compare.h"
 #include "render/scene.h"
 #include "render/uniform_binder.h"
+#include "run/vertex_inputs.h"
 
 namespace fs = std::filesystem;
 
@@ -65,7 +66,10 @@ bool draw_case(Renderer& renderer, const CaseSpec& spec, const MainSources& main
     builtins.view_pos = spec.camera.position;
     std::string label = "'" + obj.name + "' (" + fs::path(vs.path).filename().string() + " + " +
                         fs::path(fs_src.path).filename().string() + ")";
-    Binding binding = bind_uniforms(build.uniforms, obj.uniforms, builtins, spec.file, label);
+    // Inputs at locations the cube does not feed read (0, 0, 0, 1): say so, on the shader's line.
+    Diagnostics inputs = check_vertex_inputs(build.attributes, vs);
+    r.diagnostics.insert(r.diagnostics.end(), inputs.begin(), inputs.end());
+    Binding binding = bind_uniforms(build.uniforms, obj.uniforms, builtins, spec.file, label, obj.aliases);
     r.diagnostics.insert(r.diagnostics.end(), binding.diagnostics.begin(), binding.diagnostics.end());
     if (has_errors(binding.diagnostics)) binding_error = true;
     frame.draws.push_back(Draw{build.id, std::move(binding.settings)});

@@ -405,3 +405,32 @@ TEST(UniformBinder, SameProgramTwiceGetsTheSameSettingsWhateverCameBefore) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- one thing, two names
+
+TEST(UniformBinder, AnAliasBindsTheOtherNameWithoutWarnings) {
+  // The handout's Example 23 reads lightPos; the case sets light.position.
+  std::vector<std::pair<std::string, std::string>> aliases{{"lightPos", "light.position"}};
+  Binding b = bind_uniforms({active("lightPos", "vec3")}, {vec("light.position", {1, 2, 3})}, BuiltinUniforms{}, kCase,
+                            kProgram, aliases);
+  EXPECT_TRUE(b.diagnostics.empty()) << dump(b.diagnostics);
+  EXPECT_EQ(setting(b, "lightPos")->values, (std::vector<double>{1, 2, 3}));
+  // Either side may be the shader's.
+  Binding c = bind_uniforms({active("light.position", "vec3")}, {vec("lightPos", {4, 5, 6})}, BuiltinUniforms{},
+                            kCase, kProgram, aliases);
+  EXPECT_TRUE(c.diagnostics.empty()) << dump(c.diagnostics);
+  EXPECT_EQ(setting(c, "light.position")->values, (std::vector<double>{4, 5, 6}));
+}
+
+TEST(UniformBinder, AnUnboundUniformNamesTheValueItMostLikelyMeans) {
+  Binding b = bind_all({active("lightPos", "vec3")}, {vec("light.position", {1, 2, 3})});
+  auto ws = with_rule(b, "unbound-uniform");
+  ASSERT_EQ(ws.size(), 1u) << dump(b.diagnostics);
+  EXPECT_NE(ws[0]->message.find("did you mean 'light.position'?"), std::string::npos) << ws[0]->message;
+  auto us = with_rule(b, "unused-binding");
+  ASSERT_EQ(us.size(), 1u) << dump(b.diagnostics);
+  EXPECT_NE(us[0]->message.find("did you mean 'lightPos'?"), std::string::npos) << us[0]->message;
+  EXPECT_TRUE(uniform_names_alike("lightPosition", "lightPos"));
+  EXPECT_TRUE(uniform_names_alike("light_pos", "light.position"));
+  EXPECT_FALSE(uniform_names_alike("lightPos", "viewPos"));
+}

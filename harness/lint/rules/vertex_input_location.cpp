@@ -1,0 +1,70 @@
+// vertex-input-location: the lab's cube feeds aPos at location 0 and aNormal at
+// location 1 and nothing else. A vertex input declared at another location (or a
+// normal at the positions' location) reads (0, 0, 0, 1) or the wrong data, and
+// GL says nothing: every case fails without a message. `run` reports the same from
+// the linked program's active inputs (run/vertex_inputs.h).
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "lint/ast_util.h"
+#include "lint/rules/rules.h"
+
+namespace sc::lint {
+namespace {
+
+using namespace glslang;
+
+class VertexInputLocation : public Rule {
+ public:
+  const char* id() const override { return "vertex-input-location"; }
+  Severity default_severity() const override { return Severity::warning; }
+  const char* doc() const override {
+    return "a vertex input at a location the lab's cube does not feed (aPos is at 0, aNormal at 1)";
+  }
+  const char* help() const override {
+    return "The cube's vertex data has positions at attribute location 0 and normals at location 1. An input "
+           "declared with layout (location = 2) or higher reads the default (0, 0, 0, 1) at every vertex, and a "
+           "normal declared at location 0 reads positions. Declare layout (location = 0) in vec3 aPos; and "
+           "layout (location = 1) in vec3 aNormal;.";
+  }
+  void check_stage(const StageUnit& unit, Findings& out) const override {
+    if (unit.stage != Stage::vertex) return;
+    TIntermNode* root = unit.root();
+    if (!root) return;
+    std::set<std::string> seen;
+    walk(root, [&](TIntermNode* n, const std::vector<TIntermNode*>&) {
+      auto* s = n->getAsSymbolNode();
+      if (!s) return true;
+      const TQualifier& q = s->getQualifier();
+      if (q.storage != EvqVaryingIn || !q.hasLocation()) return true;
+      const std::string name = symbol_name(s);
+      if (name.compare(0, 3, "gl_") == 0 || !seen.insert(name).second) return true;
+      std::string l = name;
+      std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      const bool normal = l.find("norm") != std::string::npos;
+      const bool position = !normal && l.find("pos") != std::string::npos;
+      const int at = static_cast<int>(q.layoutLocation);
+      const std::string fed = "the cube feeds aPos at 0 and aNormal at 1";
+      std::string msg;
+      if (at > 1)
+        msg = name + " is at location " + std::to_string(at) + "; " + fed + ", so it reads (0, 0, 0, 1)";
+      else if (at == 0 && normal)
+        msg = name + " is at location 0, where the cube feeds positions; " + fed;
+      else if (at == 1 && position)
+        msg = name + " is at location 1, where the cube feeds normals; " + fed;
+      else
+        return true;
+      // At the declaration (the token scan knows it), not at the first use the AST meets.
+      int line = s->getLoc().line, column = s->getLoc().column;
+      for (const Declaration& d : unit.scan.declarations)
+        if (d.storage == "in" && d.name == name) line = d.line, column = d.column;
+      out.add(unit, line, column, msg);
+      return true;
+    });
+  }
+};
+
+}  // namespace
+std::unique_ptr<Rule> make_vertex_input_location_rule() { return std::make_unique<VertexInputLocation>(); }
+}  // namespace sc::lint
