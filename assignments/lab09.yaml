@@ -5,6 +5,13 @@
 #
 # Each student submits a vertex and a fragment shader per example, named after
 # the example (specular.frag, ...); looser names are accepted in the order given.
+#
+# The default grades what the handout teaches: a student who copies its code gets
+# every point (tests/grade/handout/, ctest grade.handout). The handout writes
+# Normal = aNormal and never introduces the normal matrix, so no default case
+# rotates the model (oblique views come from the camera); the cases that need the
+# normal matrix are the `normal_matrix` extension at the end, off until you set
+# `enabled: true` (docs/GRADING.md, "The handout is the specification").
 name: lab09
 title: "Lab 9: lighting and materials"
 expected: golden          # or `reference`: render shaders/ with each case instead of golden/
@@ -38,7 +45,7 @@ exercises:
         points: 1
         hints:
           darker: "the face turned away from the light is darker than ambient: use max(dot(norm, lightDir), 0.0)"
-      - {case: ../cases/basic_lighting/basic-lit-rotated.yaml, points: 2, visibility: hidden}
+      - {case: ../cases/basic_lighting/basic-lit-translated.yaml, points: 2, visibility: hidden}
   - name: specular
     title: "Example 22: specular (Phong) lighting"
     files:
@@ -68,3 +75,22 @@ exercises:
       - {case: ../cases/materials/materials-emerald-away.yaml, points: 1}
       - {case: ../cases/materials/materials-light-t1_0.yaml, points: 1}
       - {case: ../cases/materials/materials-light-t2_2.yaml, points: 1, visibility: hidden}
+  # Extension (not in the handout): the normal matrix. Set enabled: true to grade it.
+  - name: normal_matrix
+    title: "Extension: the normal matrix"
+    enabled: false
+    files:
+      # The student's vertex shader with the normal matrix, drawn with the lab's own
+      # fragment shaders: a file of its own, else the one of the latest example.
+      vertex: [normal_matrix.vert|normal_matrix.vs, "*normal*.vert|*normal*.vs", materials.vert|materials.vs, specular.vert|specular.vs, basic_lighting.vert|basic_lighting.vs]
+    scoring: pass_fail
+    cases:
+      - case: ../cases/normal_matrix/basic-lit-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}
+      - case: ../cases/normal_matrix/specular-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}
+      - case: ../cases/normal_matrix/materials-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}

@@ -5,6 +5,7 @@ description: >
   in any term and light.position not used.
 shaders: {vertex: ../../shaders/materials.vert, fragment: ../../shaders/materials.frag}
 camera: {position: [0, 0.4, 3]}
+aliases: {lightPos: light.position}   # the handout's Example 23 main() reads lightPos
 uniforms:
   viewPos: [0, 0.4, 3]
   material: {ambient: [1.0, 0.5, 0.31], diffuse: [1.0, 0.5, 0.31], specular: [0.5, 0.5, 0.5], shininess: 32.0}

@@ -4,6 +4,7 @@ description: >
   struct member, or a missing max() on the diffuse term, changes it.
 shaders: {vertex: ../../shaders/materials.vert, fragment: ../../shaders/materials.frag}
 camera: {position: [-2.4, 1.0, 2.0]}
+aliases: {lightPos: light.position}   # the handout's Example 23 main() reads lightPos
 uniforms:
   material.ambient: [0.0215, 0.1745, 0.0215]
   material.diffuse: [0.07568, 0.61424, 0.07568]

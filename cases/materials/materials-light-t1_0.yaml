@@ -5,6 +5,7 @@ description: >
   and a colour applied once too often.
 shaders: {vertex: ../../shaders/materials.vert, fragment: ../../shaders/materials.frag}
 camera: {position: [0.0, 0.4, 3.0]}
+aliases: {lightPos: light.position}   # the handout's Example 23 main() reads lightPos
 uniforms:
   material: {ambient: [1.0, 0.5, 0.31], diffuse: [1.0, 0.5, 0.31], specular: [0.5, 0.5, 0.5], shininess: 32.0}
   light:

@@ -1,7 +1,8 @@
+# The normal-matrix extension (assignments/lab09.yaml, exercise normal_matrix).
 description: >
   A rotated and non-uniformly scaled cube: catches normals not transformed by the
-  model at all (Normal = aNormal) and FragPos computed without the model matrix,
-  neither of which shows with an identity model. (mat3(model) in place of the
+  model at all (Normal = aNormal, the handout's line, right only for an unrotated
+  model) and FragPos computed without the model matrix. (mat3(model) in place of the
   normal matrix cannot show on a cube: its face normals keep their direction after
   normalize; see docs/ACCURACY.md.)
 shaders: {vertex: ../../shaders/basic_lighting.vert, fragment: ../../shaders/basic_lighting.frag}

@@ -5,12 +5,12 @@ description: >
   which the other specular cases let pass, a missing normalize(Normal) (the normal
   matrix no longer keeps normals unit length) and FragPos computed with the wrong w.
   Added so that every observable mutant of specular.frag/.vert fails some case
-  (docs/ACCURACY.md).
+  (docs/ACCURACY.md); the warm light (1, 0.85, 0.6) makes a highlight without lightColor show.
 shaders: {vertex: ../../shaders/specular.vert, fragment: ../../shaders/specular.frag}
 camera: {position: [0.9, 0.3, 1.6]}
 model: {translate: [0.3, -0.05, 0.0], scale: [1.3, 1.0, 0.75]}
 uniforms:
   objectColor: [1.0, 0.5, 0.31]
-  lightColor: [1.0, 1.0, 1.0]
+  lightColor: [1.0, 0.85, 0.6]
   lightPos: [-0.9, 0.3, 1.6]
 golden: ../../golden/specular-grazing-scaled.png

@@ -54,6 +54,9 @@ struct StageFiles {
 struct Exercise {
   std::string name;        // id: gradebook column, results key
   std::string title;
+  // `enabled: false`: loaded and checked, not graded (an extension the instructor
+  // opts into by setting it true); the loader leaves such exercises out.
+  bool enabled = true;
   StageFiles vertex, fragment;
   std::string starter_vertex, starter_fragment;  // resolved; "" = no starter code
   std::vector<GradedCase> cases;

@@ -187,7 +187,14 @@ class Reader : public YamlReader {
 
   void exercise(const YAML::Node& n, const std::string& key, Exercise& ex, const Scoring& default_scoring,
                 Visibility default_visibility) {
-    if (!check_map(n, key, {"name", "title", "files", "starter", "scoring", "visibility", "cases"})) return;
+    if (!check_map(n, key, {"name", "title", "enabled", "files", "starter", "scoring", "visibility", "cases"}))
+      return;
+    if (YAML::Node v = n["enabled"]) {
+      if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false"))
+        error(v, key + ".enabled", "expected true or false", "assignment-type");
+      else
+        ex.enabled = v.Scalar() == "true";
+    }
     if (YAML::Node v = n["name"]) text(v, key + ".name", ex.name);
     else error(n, key, "missing required key 'name'", "assignment-missing-key");
     for (char ch : ex.name)
@@ -266,6 +273,10 @@ class Reader : public YamlReader {
                                                        "two exercises are named '" + e.name + "'");
       a.exercises.push_back(std::move(e));
     }
+    // Checked like the others, graded only when enabled (an extension the instructor opts into).
+    a.exercises.erase(std::remove_if(a.exercises.begin(), a.exercises.end(), [](const Exercise& e) { return !e.enabled; }),
+                      a.exercises.end());
+    if (a.exercises.empty()) error(ex, "exercises", "every exercise is disabled (enabled: false): nothing to grade");
     // Case names key the journal and the reports: they must be unique.
     std::vector<std::string> names;
     for (const Exercise& e : a.exercises)
