@@ -11,6 +11,7 @@ add_library(sc_accuracy STATIC
   reference_render.cpp
   golden_check.cpp
   mutator.cpp
+  mutator_operators.cpp
   case_render.cpp
   comparators.cpp
   job_outcome.cpp

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -54,6 +55,22 @@ std::string mutant_hint(const Mutant& m, bool unobservable) {
   if (!unobservable) h = "renders differ but pass the tolerance: a case where the difference is larger, or a "
                          "stricter tolerance; " + h;
   return h;
+}
+
+std::string equivalence_proof(const Mutant& m, bool png_goldens_only) {
+  if (!m.equivalence.empty()) return m.equivalence;
+  // FragColor = vec4(..., 1.0) -> 1.1: alpha above 1 is stored as 1 in a PNG, and with
+  // blending off alpha never changes a colour.
+  if (png_goldens_only && m.op == "scale-literal" && m.context.find("FragColor") != std::string::npos &&
+      m.context.find("vec4(") != std::string::npos && std::strtod(m.after.c_str(), nullptr) > 1.0 &&
+      std::strtod(m.before.c_str(), nullptr) == 1.0) {
+    size_t at = m.context.rfind(m.before);
+    if (at != std::string::npos && m.context.find(')', at) != std::string::npos &&
+        m.context.find(',', at) == std::string::npos)
+      return "the alpha of FragColor above 1.0 is stored as 1.0 in a PNG golden, and with blending off alpha "
+             "never changes a colour: no scene with PNG goldens can show it (an EXR golden could)";
+  }
+  return "";
 }
 
 std::vector<std::pair<std::string, Mutant>> suite_mutants(const std::vector<CaseSpec>& specs,
@@ -137,14 +154,30 @@ MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOp
     if (!o.identical_8bit) all_identical[j.variant] = false, m.differs_in.push_back(name);
     if (!invalid && o.verdict != Verdict::pass) m.killed_by.push_back(name + ": " + verdict_name(o.verdict));
   }
+  // Which shaders only ever meet PNG goldens (8 bits, alpha clamped to 1).
+  std::set<std::string> exr_shaders;
+  for (const CaseSpec& c : specs) {
+    bool png = fs::path(c.golden).extension() == ".png";
+    for (const AlternateGolden& alt : c.alternates) png = png && fs::path(alt.path).extension() == ".png";
+    if (!png)
+      for (const ObjectSpec& o : c.objects) exr_shaders.insert({o.shaders.vertex, o.shaders.fragment});
+  }
   for (size_t k = 0; k < mutants.size(); ++k) {
     MutantResult& m = report.mutants[k];
+    // Unobservable only with a proof that holds for every scene, not because the
+    // shipped scenes happen to render it alike: otherwise it is a survivor (a
+    // scene could show it, and the suite has none).
+    const std::string proof = equivalence_proof(m.mutant, exr_shaders.count(m.shader) == 0);
     if (all_invalid[k]) m.status = MutantResult::Status::invalid, ++report.invalid;
     else if (!m.killed_by.empty()) m.status = MutantResult::Status::killed, ++report.killed;
-    else if (all_identical[k]) m.status = MutantResult::Status::unobservable, ++report.unobservable;
+    else if (!proof.empty()) m.status = MutantResult::Status::unobservable, ++report.unobservable;
     else m.status = MutantResult::Status::survived, ++report.survived;
-    if (m.status == MutantResult::Status::survived || m.status == MutantResult::Status::unobservable)
-      m.hint = mutant_hint(m.mutant, m.status == MutantResult::Status::unobservable);
+    if (m.status == MutantResult::Status::unobservable) m.hint = "equivalent: " + proof;
+    else if (m.status == MutantResult::Status::survived)
+      m.hint = mutant_hint(m.mutant, all_identical[k]) +
+               (all_identical[k] ? " (every render here equals the reference's, but no proof says every scene "
+                                   "would: add a case that shows it)"
+                                 : "");
   }
   report.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return report;

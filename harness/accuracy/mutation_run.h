@@ -2,8 +2,9 @@
 // run on every case that uses that shader, scored as killed / observable.
 //   killed        some case does not pass (fail, nonfinite, timeout, crash);
 //   survived      some render differs from the reference shaders' render, yet every case passes;
-//   unobservable  every render equals the reference's after the golden's 8-bit
-//                 quantisation: no case of this suite can see the edit (not counted);
+//   unobservable  proven equivalent for every scene (equivalence_proof), and no case
+//                 kills it (not counted); a mutant that merely renders alike on the
+//                 shipped scenes is a survivor;
 //   invalid       the mutant does not compile or link (not counted).
 #pragma once
 #include <string>
@@ -49,6 +50,11 @@ std::vector<std::pair<std::string, Mutant>> suite_mutants(const std::vector<Case
                                                           const std::vector<std::string>& only, Diagnostics& problems);
 
 MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOptions& options);
+
+// Why a mutant cannot change any render of any scene ("" when nothing proves it):
+// the mutant's own proof (mutator_operators.h), or alpha above 1 when every golden
+// of the shader is a PNG.
+std::string equivalence_proof(const Mutant& m, bool png_goldens_only);
 
 // What would expose an unobservable or surviving mutant (docs/ACCURACY.md).
 std::string mutant_hint(const Mutant& m, bool unobservable);

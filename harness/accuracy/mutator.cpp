@@ -1,4 +1,6 @@
 #include "accuracy/mutator.h"
+#include "accuracy/mutator_operators.h"
+#include "accuracy/mutator_tokens.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,13 +9,6 @@
 #include <set>
 
 namespace sc {
-namespace {
-
-struct Token {
-  enum Kind { ident, number, punct } kind;
-  size_t begin, end;  // byte offsets into the source
-  std::string text;
-};
 
 // GLSL tokens, skipping comments and preprocessor lines (#version must never change).
 std::vector<Token> tokenize(const std::string& s) {
@@ -53,6 +48,8 @@ std::vector<Token> tokenize(const std::string& s) {
   return out;
 }
 
+namespace {
+
 class Generator {
  public:
   explicit Generator(const std::string& src) : src_(src), t_(tokenize(src)) { collect_declarations(); }
@@ -66,6 +63,11 @@ class Generator {
       subtraction(i);
       sums(i);
     }
+    // The operators that model students' mistakes (mutator_operators.cpp).
+    student_mistakes(src_, t_, [this](const std::string& op, size_t first_tok, size_t begin, size_t end,
+                                      const std::string& replacement, const std::string& proof) {
+      emit(op, first_tok, begin, end, replacement, proof);
+    });
     std::sort(out_.begin(), out_.end(), [](const Mutant& a, const Mutant& b) {
       return a.line != b.line ? a.line < b.line : a.column != b.column ? a.column < b.column : a.op < b.op;
     });
@@ -107,9 +109,11 @@ class Generator {
     return src_.substr(t_[first].begin, t_[last].end - t_[first].begin);
   }
 
-  void emit(const std::string& op, size_t first_tok, size_t begin, size_t end, const std::string& replacement) {
+  void emit(const std::string& op, size_t first_tok, size_t begin, size_t end, const std::string& replacement,
+            const std::string& proof = "") {
     Mutant m;
     m.op = op;
+    m.equivalence = proof;
     m.before = src_.substr(begin, end - begin);
     m.after = replacement;
     m.text = src_.substr(0, begin) + replacement + src_.substr(end);

@@ -10,6 +10,8 @@
 //   drop-term      one term of a sum left out (a + b + c -> a + c)
 //   scale-literal  a float literal scaled by 1.1 or 0.9
 //   swap-sub       a - b -> b - a
+// and the operators of mutator_operators.h (drop-factor, const-vector,
+// exponent, view-space, add-normalize, clamp-sum).
 #pragma once
 #include <string>
 #include <vector>
@@ -22,6 +24,11 @@ struct Mutant {
   std::string before, after;  // the edited text, for the report
   std::string context;     // the original source line of the edit, trimmed (for hints)
   std::string text;        // the whole mutated shader
+  // Non-empty when the edit provably cannot change any render of the lab's cube
+  // (for every camera, model, light and value, not just the shipped cases): why.
+  // Such a mutant that no case kills is `unobservable`; without a proof it is a
+  // survivor however alike the renders are.
+  std::string equivalence;
 };
 
 // Every distinct mutant of `source` (none equal to it or to each other), in text order.

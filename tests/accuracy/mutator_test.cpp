@@ -107,3 +107,66 @@ TEST(Mutator, CommentsAreNotMutated) {
 
 }  // namespace
 }  // namespace sc
+
+namespace sc {
+namespace {
+
+const char* kPhong = R"(#version 330 core
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform mat4 model;
+uniform mat4 view;
+in vec3 Normal;
+out vec4 FragColor;
+void main()
+{
+    vec3 norm = normalize(Normal);
+    float diff = max(dot(norm, vec3(0.0, 0.0, 1.0)), 0.0);
+    vec3 diffuse = diff * lightColor;
+    float spec = pow(max(dot(norm, vec3(0.0, 1.0, 0.0)), 0.0), 32.0);
+    vec3 p = vec3(model * vec4(Normal, 1.0));
+    FragColor = vec4((0.1 * lightColor + diffuse + spec * p) * objectColor, 1.0);
+}
+)";
+
+std::vector<Mutant> phong_op(const std::string& op) {
+  std::vector<Mutant> out;
+  for (const Mutant& m : make_mutants(kPhong))
+    if (m.op == op) out.push_back(m);
+  return out;
+}
+
+bool has_edit(const std::vector<Mutant>& ms, const std::string& before, const std::string& after) {
+  return std::any_of(ms.begin(), ms.end(), [&](const Mutant& m) { return m.before == before && m.after == after; });
+}
+
+TEST(MutatorStudentMistakes, DropsAFactor) {
+  auto ms = phong_op("drop-factor");
+  EXPECT_TRUE(has_edit(ms, "diff * lightColor", "diff"));
+  EXPECT_TRUE(has_edit(ms, "diff * lightColor", "lightColor"));
+  EXPECT_TRUE(has_edit(ms, "model * vec4(Normal, 1.0)", "vec4(Normal, 1.0)"));
+}
+
+TEST(MutatorStudentMistakes, WhiteForAVectorExponentsViewSpaceClampOfTheSum) {
+  EXPECT_TRUE(has_edit(phong_op("const-vector"), "lightColor", "vec3(1.0)"));
+  auto ex = phong_op("exponent");
+  EXPECT_TRUE(has_edit(ex, "32.0", "(32.0) * 2.0"));
+  EXPECT_FALSE(has_edit(ex, "32.0", "32.0"));
+  EXPECT_TRUE(has_edit(phong_op("view-space"), "", "view * "));
+  EXPECT_TRUE(has_edit(phong_op("clamp-sum"), "(0.1 * lightColor + diffuse + spec * p)",
+                       "clamp(0.1 * lightColor + diffuse + spec * p, 0.0, 1.0)"));
+}
+
+TEST(MutatorStudentMistakes, AnExtraNormalizeCarriesItsProof) {
+  auto ms = phong_op("add-normalize");
+  ASSERT_FALSE(ms.empty());
+  for (const Mutant& m : ms) {
+    EXPECT_EQ(m.before, "norm");
+    EXPECT_NE(m.equivalence.find("normalize of a unit vector"), std::string::npos) << m.equivalence;
+  }
+  for (const Mutant& m : make_mutants(kPhong))
+    if (m.op != "add-normalize") EXPECT_TRUE(m.equivalence.empty()) << m.op;
+}
+
+}  // namespace
+}  // namespace sc
