@@ -93,4 +93,5 @@ target_link_libraries(shadercheck-engine PRIVATE sc_run CLI11::CLI11)
 # Later layers: each folder's CMakeLists.txt defines its library and adds its
 # command sources to shadercheck-engine (target_sources + target_link_libraries).
 add_subdirectory(accuracy)
+add_subdirectory(explain)
 add_subdirectory(grade)

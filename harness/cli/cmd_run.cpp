@@ -1,5 +1,6 @@
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "explain/explain_hook.h"
 
 namespace sc {
 
@@ -13,13 +14,18 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--cross-check", cli.cross_check,
                  "re-render every case on this Gallium driver (softpipe: no loop cap, no JIT) and fail the "
                  "cases whose verdict differs");
-  bool no_lint = false;
+  bool no_lint = false, explain = false;
+  app.add_flag("--explain", explain,
+               "for each image that fails, name the likely cause: the case's own shaders are rendered with one "
+               "candidate mistake each (a term left out, a factor dropped, a constant changed, ...) and the "
+               "closest is reported with how closely it matches (or that none is close)");
   app.add_flag("--no-lint", no_lint, "do not lint the cases' shaders (lint findings are reported, never change a verdict)");
   app.footer(exit_status_footer());
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.run.mode = RunMode::check;
   cli.options.lint = !no_lint;
+  if (explain) cli.options.run.explain = explain_hook();
   return run_batch_cli(cli, "run");
 }
 

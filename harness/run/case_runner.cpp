@@ -113,6 +113,7 @@ void CaseRunner::check(const CaseSpec& spec, const Image& render, const std::str
   } else {
     r.metrics = metrics_of(m.comparison);
   }
+  if (r.verdict == Verdict::fail && options_.explain) options_.explain(renderer_, spec, render, r);
   write_outputs(render, m, m.chosen >= 0 ? &candidates[m.chosen] : nullptr, out_stem, r);
 }
 

@@ -3,6 +3,7 @@
 // (render command), and apply its `expect:` mark. Runs inside a worker process;
 // the renderer and the worker's goldens live as long as the worker.
 #pragma once
+#include <functional>
 #include <string>
 
 #include "cases/case_spec.h"
@@ -24,6 +25,9 @@ struct RunOptions {
   std::string out_dir;        // check: write STEM.png (render) and, on failure, STEM.diff.png here
   std::string render_output;  // render: the file to write (.png or .exr)
   std::string cache_dir;      // golden digests across runs (GoldenDigests); "" = this worker only
+  // run --explain: called in the worker for a case whose image fails, to add notes
+  // naming the likely cause (explain/explain_hook.h provides it).
+  std::function<void(Renderer&, const CaseSpec&, const Image&, CaseResult&)> explain;
 };
 
 // The verdict a case's `expect:` mark turns `r` into, on a renderer with this

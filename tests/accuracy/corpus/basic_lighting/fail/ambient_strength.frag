@@ -1,4 +1,5 @@
 #version 330 core
+// cause: ambient
 // Example 21: ambient (strength 0.1) + diffuse.
 out vec4 FragColor;
 

@@ -1,4 +1,5 @@
 #version 330 core
+// cause: position
 // Vertex shader for the lit examples (21-23): world-space position and normal
 // for per-fragment lighting.
 layout (location = 0) in vec3 aPos;

@@ -1,4 +1,5 @@
 #version 330 core
+// cause: light-direction
 // Example 21: ambient (strength 0.1) + diffuse.
 out vec4 FragColor;
 

@@ -1,4 +1,5 @@
 #version 330 core
+// cause: position
 // Position-only vertex shader (the lab's Example 20) for the lit object cube.
 layout (location = 0) in vec3 aPos;
 

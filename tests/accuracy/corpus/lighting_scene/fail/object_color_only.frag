@@ -1,4 +1,5 @@
 #version 330 core
+// cause: light-colour
 // Example 20: the object reflects the light's colour, no shading yet.
 out vec4 FragColor;
 

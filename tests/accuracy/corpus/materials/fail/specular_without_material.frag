@@ -1,4 +1,5 @@
 #version 330 core
+// cause: specular
 // Example 23: material and light properties per Phong term.
 out vec4 FragColor;
 

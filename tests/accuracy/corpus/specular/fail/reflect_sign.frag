@@ -1,4 +1,5 @@
 #version 330 core
+// cause: reflection
 // Example 22: Phong = ambient + diffuse + specular (strength 0.5, shininess 32).
 out vec4 FragColor;
 

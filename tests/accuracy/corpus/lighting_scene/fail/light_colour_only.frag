@@ -1,0 +1,12 @@
+#version 330 core
+// cause: object-colour
+// Example 20: the object reflects the light's colour, no shading yet.
+out vec4 FragColor;
+
+uniform vec3 objectColor;
+uniform vec3 lightColor;
+
+void main()
+{
+    FragColor = vec4(lightColor, 1.0);
+}
