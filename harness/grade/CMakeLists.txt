@@ -1,8 +1,8 @@
 # sc_grade: grading a class's submissions (docs/GRADING.md). Uses the run layer's
 # worker pool and the renderer in workers only; yaml-cpp for the assignment file
-# (assignment_loader.cpp alone); zlib to read .zip submissions in memory; the
+# (assignment_loader.cpp alone); libzip (pkg-config) to read .zip submissions in memory; the
 # lint layer for per-student findings.
-find_package(ZLIB REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_library(sc_grade STATIC
   assignment_loader.cpp
@@ -18,7 +18,7 @@ add_library(sc_grade STATIC
 target_link_libraries(sc_grade
   PUBLIC sc_run sc_core sc_cases
   PRIVATE sc_render sc_image sc_binding sc_report sc_report_grade sc_lint yaml-cpp nlohmann_json::nlohmann_json
-          ZLIB::ZLIB)
+          PkgConfig::LIBZIP)
 
 # grade's outputs are formatted by the report layer (report/grade_report.h); the
 # data they format is grade's (gradebook.h, header only).

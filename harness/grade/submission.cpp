@@ -21,6 +21,25 @@ namespace {
 constexpr size_t kMaxFiles = 2000;  // a folder with more is not a lab submission
 constexpr int kMaxDepth = 6;
 
+// What the listing left out, so a missing file can be explained by its real reason.
+struct ListingLimits {
+  bool truncated = false;              // more than kMaxFiles files
+  std::vector<std::string> too_deep;   // folders (or zip folders) deeper than kMaxDepth, not looked into
+  std::string reason() const {
+    std::string r;
+    if (truncated)
+      r += "the submission has more than " + std::to_string(kMaxFiles) + " files and only the first " +
+           std::to_string(kMaxFiles) + " were looked at";
+    if (!too_deep.empty()) {
+      r += std::string(r.empty() ? "" : "; ") + "folders more than " + std::to_string(kMaxDepth) +
+           " levels deep are not looked into (" + too_deep.front() +
+           (too_deep.size() > 1 ? " and " + std::to_string(too_deep.size() - 1) + " more" : "") +
+           "): move the shaders up";
+    }
+    return r;
+  }
+};
+
 // A file of the submission, wherever it lives (folder or zip member).
 struct RawFile {
   std::string display;                 // path inside the submission
@@ -51,7 +70,7 @@ bool read_capped(const std::string& path, std::string& out, std::string& error) 
 }
 
 void add_zip(const std::string& zip_path, const std::string& prefix, std::vector<RawFile>& files,
-             Diagnostics& problems, const std::string& display_zip) {
+             Diagnostics& problems, const std::string& display_zip, ListingLimits& limits) {
   auto zip = std::make_shared<ZipReader>();
   if (!zip->open(zip_path)) {
     problems.push_back(make_error(display_zip, 0, 0, "grade-bad-archive", "cannot read the archive: " + zip->error()));
@@ -62,7 +81,21 @@ void add_zip(const std::string& zip_path, const std::string& prefix, std::vector
     std::string name = valid_utf8(e.name);
     std::string base = fs::path(name).filename().string();
     if (base.empty() || base[0] == '.' || name.rfind("__MACOSX/", 0) == 0) continue;
-    if (files.size() >= kMaxFiles) break;
+    const long depth = std::count(name.begin(), name.end(), '/');
+    if (depth > kMaxDepth) {
+      std::string folder = prefix + fs::path(name).parent_path().generic_string();
+      if (std::find(limits.too_deep.begin(), limits.too_deep.end(), folder) == limits.too_deep.end())
+        limits.too_deep.push_back(folder);
+      continue;
+    }
+    if (files.size() >= kMaxFiles) {
+      if (!limits.truncated)
+        problems.push_back(make_warning(display_zip, 0, 0, "grade-too-many-files",
+                                        "more than " + std::to_string(kMaxFiles) +
+                                            " files in the archive; the rest were not looked at"));
+      limits.truncated = true;
+      break;
+    }
     RawFile f;
     f.display = prefix + name;
     f.size = e.size;
@@ -72,10 +105,10 @@ void add_zip(const std::string& zip_path, const std::string& prefix, std::vector
 }
 
 std::vector<RawFile> list_files(const std::string& root, bool is_zip, Diagnostics& problems,
-                                const std::string& display_root) {
+                                const std::string& display_root, ListingLimits& limits) {
   std::vector<RawFile> files;
   if (is_zip) {
-    add_zip(root, "", files, problems, display_root);
+    add_zip(root, "", files, problems, display_root, limits);
     return files;
   }
   std::error_code ec;
@@ -87,13 +120,18 @@ std::vector<RawFile> list_files(const std::string& root, bool is_zip, Diagnostic
       if (de.is_directory(ec)) it.disable_recursion_pending();
       continue;
     }
-    if (it.depth() >= kMaxDepth) it.disable_recursion_pending();
+    std::string rel = valid_utf8(fs::path(de.path()).lexically_relative(root).generic_string());
+    if (it.depth() >= kMaxDepth && de.is_directory(ec) && !de.is_symlink(ec)) {
+      it.disable_recursion_pending();
+      limits.too_deep.push_back(rel);
+      continue;
+    }
     if (files.size() >= kMaxFiles) {
       problems.push_back(make_warning(display_root, 0, 0, "grade-too-many-files",
                                       "more than " + std::to_string(kMaxFiles) + " files; the rest were not looked at"));
+      limits.truncated = true;
       break;
     }
-    std::string rel = valid_utf8(fs::path(de.path()).lexically_relative(root).generic_string());
     if (de.is_symlink(ec)) {
       // A link could point anywhere on the grader's machine: never follow it.
       RawFile f;
@@ -108,7 +146,7 @@ std::vector<RawFile> list_files(const std::string& root, bool is_zip, Diagnostic
     if (!de.is_regular_file(ec)) continue;
     std::string path = de.path().string();
     if (de.path().extension() == ".zip") {
-      add_zip(path, rel + "/", files, problems, rel);
+      add_zip(path, rel + "/", files, problems, rel, limits);
       continue;
     }
     RawFile f;
@@ -142,7 +180,8 @@ std::string listing(const std::vector<RawFile>& files) {
 
 // Picks, reads and checks one stage's file; problems go to ex.problems.
 void pick_stage(const StageFiles& want, const char* stage, const std::vector<RawFile>& files,
-                const std::string& copy_dir, const std::string& submission, StageFile& out, ExerciseFiles& ex) {
+                const std::string& copy_dir, const std::string& submission, StageFile& out, ExerciseFiles& ex,
+                const ListingLimits& limits) {
   if (want.patterns.empty()) return;  // not submitted: the case's own shader is used
   out.submitted = true;
   const RawFile* chosen = nullptr;
@@ -166,7 +205,8 @@ void pick_stage(const StageFiles& want, const char* stage, const std::vector<Raw
   if (!chosen) {
     ex.problems.push_back(make_error(submission, 0, 0, "grade-missing-file",
                                      std::string("no ") + stage + " shader: no file matches " +
-                                         join_patterns(want.patterns) + " (" + listing(files) + ")"));
+                                         join_patterns(want.patterns) + " (" + listing(files) + ")" +
+                                         (limits.reason().empty() ? "" : "; " + limits.reason())));
     return;
   }
   out.display = chosen->display;
@@ -242,15 +282,18 @@ Submission load_submission(const std::string& path, const std::string& name, con
   sub.source = path;
   std::error_code ec;
   bool is_zip = fs::is_regular_file(path, ec);
-  std::vector<RawFile> files = list_files(path, is_zip, sub.problems, name);
+  ListingLimits limits;
+  std::vector<RawFile> files = list_files(path, is_zip, sub.problems, name, limits);
   for (const RawFile& f : files) sub.files.push_back(f.display);
-  if (files.empty() && sub.problems.empty())
-    sub.problems.push_back(make_error(name, 0, 0, "grade-missing-file", "the submission is empty"));
+  if (files.empty() && !has_errors(sub.problems))
+    sub.problems.push_back(make_error(name, 0, 0, "grade-missing-file",
+                                      limits.reason().empty() ? "the submission is empty"
+                                                              : "no file was looked at: " + limits.reason()));
   for (const Exercise& e : a.exercises) {
     ExerciseFiles ex;
     std::string copy_dir = (fs::path(work_dir) / id / e.name).string();
-    pick_stage(e.vertex, "vertex", files, copy_dir, name, ex.vertex, ex);
-    pick_stage(e.fragment, "fragment", files, copy_dir, name, ex.fragment, ex);
+    pick_stage(e.vertex, "vertex", files, copy_dir, name, ex.vertex, ex, limits);
+    pick_stage(e.fragment, "fragment", files, copy_dir, name, ex.fragment, ex, limits);
     ex.ok = !has_errors(ex.problems);
     ex.hash = fnv1a(ex.vertex.display + '\0' + ex.vertex.text + '\0' + ex.fragment.display + '\0' + ex.fragment.text);
     if (ex.ok) {

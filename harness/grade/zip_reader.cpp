@@ -1,8 +1,10 @@
+// .zip submissions through libzip (Debian's libzip-dev): zip64, data descriptors
+// and CRC checks come from the library; the limits (archive size, member count,
+// member size while inflating) stay ours.
 #include "grade/zip_reader.h"
 
-#include <zlib.h>
+#include <zip.h>
 
-#include <cstring>
 #include <fstream>
 
 namespace sc::grade {
@@ -11,19 +13,21 @@ namespace {
 constexpr uint64_t kMaxArchiveBytes = 64ull << 20;  // a lab submission is a few KiB
 constexpr size_t kMaxEntries = 10000;
 
-uint32_t u32(const std::string& d, size_t at) {
-  const auto* p = reinterpret_cast<const unsigned char*>(d.data() + at);
-  return p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<uint32_t>(p[3]) << 24);
-}
-uint16_t u16(const std::string& d, size_t at) {
-  const auto* p = reinterpret_cast<const unsigned char*>(d.data() + at);
-  return static_cast<uint16_t>(p[0] | (p[1] << 8));
-}
-
 }  // namespace
+
+struct ZipReader::Archive {
+  zip_t* zip = nullptr;
+  ~Archive() {
+    if (zip) zip_discard(zip);
+  }
+};
+
+ZipReader::ZipReader() = default;
+ZipReader::~ZipReader() = default;
 
 bool ZipReader::open(const std::string& path) {
   entries_.clear();
+  archive_.reset();
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error_ = "cannot open the archive";
@@ -42,109 +46,108 @@ bool ZipReader::open(const std::string& path) {
     error_ = "cannot read the archive";
     return false;
   }
-  // The end-of-central-directory record sits in the last 22 + 65535 bytes.
-  if (size < 22) {
-    error_ = "not a zip archive (too short)";
+  zip_error_t ze;
+  zip_error_init(&ze);
+  zip_source_t* src = zip_source_buffer_create(data_.data(), data_.size(), 0, &ze);
+  if (!src) {
+    error_ = std::string("cannot read the archive: ") + zip_error_strerror(&ze);
+    zip_error_fini(&ze);
     return false;
   }
-  size_t eocd = std::string::npos;
-  size_t lowest = size > 22 + 65535 ? size - 22 - 65535 : 0;
-  for (size_t i = size - 22 + 1; i-- > lowest;)
-    if (u32(data_, i) == 0x06054b50) {
-      eocd = i;
-      break;
-    }
-  if (eocd == std::string::npos) {
-    error_ = "not a zip archive (no central directory)";
+  zip_t* z = zip_open_from_source(src, ZIP_RDONLY, &ze);
+  if (!z) {
+    const int code = zip_error_code_zip(&ze);
+    error_ = code == ZIP_ER_NOZIP   ? "not a zip archive"
+             : code == ZIP_ER_INCONS ? "damaged zip archive (its directory is inconsistent)"
+                                     : std::string("damaged zip archive (") + zip_error_strerror(&ze) + ")";
+    zip_source_free(src);
+    zip_error_fini(&ze);
     return false;
   }
-  uint16_t count = u16(data_, eocd + 10);
-  uint64_t dir_size = u32(data_, eocd + 12), dir_off = u32(data_, eocd + 16);
-  if (dir_off + dir_size > eocd || count > kMaxEntries) {
-    error_ = "damaged zip archive (central directory out of range)";
+  zip_error_fini(&ze);
+  archive_ = std::make_unique<Archive>();
+  archive_->zip = z;
+  const zip_int64_t count = zip_get_num_entries(z, 0);
+  if (count < 0 || static_cast<uint64_t>(count) > kMaxEntries) {
+    error_ = "the archive has " + std::to_string(count) + " members; archives are limited to " +
+             std::to_string(kMaxEntries);
+    archive_.reset();
     return false;
   }
-  size_t at = dir_off;
-  for (uint16_t k = 0; k < count; ++k) {
-    if (at + 46 > eocd || u32(data_, at) != 0x02014b50) {
+  for (zip_int64_t i = 0; i < count; ++i) {
+    zip_stat_t st;
+    zip_stat_init(&st);
+    if (zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME)) {
       error_ = "damaged zip archive (bad directory entry)";
+      archive_.reset();
       return false;
     }
     ZipEntry e;
-    uint16_t flags = u16(data_, at + 8);
-    e.method = u16(data_, at + 10);
-    e.compressed = u32(data_, at + 20);
-    e.size = u32(data_, at + 24);
-    uint16_t name_len = u16(data_, at + 28), extra_len = u16(data_, at + 30), comment_len = u16(data_, at + 32);
-    e.local_offset = u32(data_, at + 42);
-    if (at + 46 + name_len > eocd) {
-      error_ = "damaged zip archive (name out of range)";
-      return false;
-    }
-    e.name = data_.substr(at + 46, name_len);
+    e.name = st.name;
+    e.index = static_cast<uint64_t>(i);
+    e.size = (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
+    e.compressed = (st.valid & ZIP_STAT_COMP_SIZE) ? st.comp_size : 0;
+    e.method = (st.valid & ZIP_STAT_COMP_METHOD) ? static_cast<uint16_t>(st.comp_method) : 0;
+    e.encrypted = (st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE;
     e.is_dir = !e.name.empty() && e.name.back() == '/';
-    if (flags & 1) e.method = 0xffff;  // encrypted: reported as unsupported when read
     entries_.push_back(std::move(e));
-    at += 46 + name_len + extra_len + comment_len;
   }
   return true;
 }
 
 bool ZipReader::read(const ZipEntry& e, uint64_t max_bytes, std::string& out, std::string& error) const {
   out.clear();
+  if (!archive_) {
+    error = "the archive is not open";
+    return false;
+  }
   if (e.size > max_bytes) {
     error = "too large";
     return false;
   }
-  size_t at = e.local_offset;
-  if (at + 30 > data_.size() || u32(data_, at) != 0x04034b50) {
-    error = "damaged zip member";
+  if (e.encrypted) {
+    error = "encrypted zip member";
     return false;
   }
-  size_t start = at + 30 + u16(data_, at + 26) + u16(data_, at + 28);
-  if (start + e.compressed > data_.size()) {
-    error = "damaged zip member (truncated)";
+  if (!zip_compression_method_supported(static_cast<zip_int32_t>(e.method), 0)) {
+    error = "unsupported zip compression method " + std::to_string(e.method);
     return false;
   }
-  if (e.method == 0) {
-    if (e.compressed != e.size) {
-      error = "damaged zip member (sizes differ)";
-      return false;
-    }
-    out = data_.substr(start, e.compressed);
-    return true;
-  }
-  if (e.method != 8) {
-    error = e.method == 0xffff ? "encrypted zip member" : "unsupported zip compression method " + std::to_string(e.method);
+  zip_file_t* f = zip_fopen_index(archive_->zip, e.index, 0);
+  if (!f) {
+    error = std::string("damaged zip member (") + zip_strerror(archive_->zip) + ")";
     return false;
   }
-  // Inflate into a buffer one byte larger than allowed, so a member that lies
-  // about its size is caught instead of filling memory.
-  z_stream zs;
-  std::memset(&zs, 0, sizeof(zs));
-  if (inflateInit2(&zs, -MAX_WBITS) != Z_OK) {
-    error = "cannot inflate";
-    return false;
-  }
+  // Read one byte more than allowed, so a member that lies about its size is
+  // caught instead of filling memory.
   out.resize(static_cast<size_t>(max_bytes) + 1);
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data_.data() + start));
-  zs.avail_in = static_cast<uInt>(e.compressed);
-  zs.next_out = reinterpret_cast<Bytef*>(out.data());
-  zs.avail_out = static_cast<uInt>(out.size());
-  int rc = inflate(&zs, Z_FINISH);
-  size_t produced = out.size() - zs.avail_out;
-  inflateEnd(&zs);
-  if (produced > max_bytes) {
+  size_t got = 0;
+  bool failed = false;
+  while (got < out.size()) {
+    zip_int64_t n = zip_fread(f, out.data() + got, out.size() - got);
+    if (n < 0) {
+      failed = true;
+      break;
+    }
+    if (n == 0) break;
+    got += static_cast<size_t>(n);
+  }
+  if (failed) {
+    const int code = zip_error_code_zip(zip_file_get_error(f));
+    error = code == ZIP_ER_CRC ? "damaged zip member (CRC error: the file's data does not match its checksum, "
+                                 "so it was damaged in the upload or in zipping; zip it again)"
+                               : std::string("damaged zip member (") + zip_file_strerror(f) + ")";
+    zip_fclose(f);
+    out.clear();
+    return false;
+  }
+  zip_fclose(f);
+  if (got > max_bytes) {
     out.clear();
     error = "too large";
     return false;
   }
-  if (rc != Z_STREAM_END) {
-    out.clear();
-    error = "damaged zip member (deflate data)";
-    return false;
-  }
-  out.resize(produced);
+  out.resize(got);
   return true;
 }
 
