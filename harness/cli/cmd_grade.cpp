@@ -22,7 +22,7 @@ int cmd_grade(int argc, char** argv) {
   // Gradescope's fixed paths can be moved for tests (options win over the environment).
   if (const char* e = std::getenv("SHADERCHECK_GRADESCOPE_SUBMISSION")) o.gradescope_submission = e;
   if (const char* e = std::getenv("SHADERCHECK_GRADESCOPE_RESULTS")) o.gradescope_results = e;
-  bool no_lint = false, bar = false, plain = false;
+  bool no_lint = false, no_explain = false, bar = false, plain = false;
   app.add_option("assignment", o.assignment, "the assignment file (YAML, docs/GRADING.md)")->required();
   app.add_option("--submissions", o.submissions, "folder with one folder or .zip per student");
   app.add_option("--out", o.out, "output folder: gradebook.csv, results.json, summary.md, students/*/report.*");
@@ -44,6 +44,8 @@ int cmd_grade(int argc, char** argv) {
   app.add_flag("--reference", o.reference,
                "compare with the reference shaders rendered on the fly instead of the stored goldens");
   app.add_flag("--no-lint", no_lint, "leave out the lint findings");
+  app.add_flag("--no-explain", no_explain,
+               "do not name the likely cause of failing images (saves rendering candidate mistakes)");
   app.add_flag("--fresh", o.fresh, "ignore the journal in --out and grade everything again");
   app.add_flag("--progress", bar, "always draw the progress bar");
   app.add_flag("--no-progress", plain, "one plain line per finished job, even on a terminal");
@@ -54,6 +56,7 @@ int cmd_grade(int argc, char** argv) {
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   o.lint = !no_lint;
+  o.explain = !no_explain;
   o.progress = bar ? 1 : plain ? 0 : -1;
   if (!o.gradescope && o.submissions.empty()) {
     std::cerr << "shadercheck grade: error: --submissions DIR is required (or --gradescope)\n";

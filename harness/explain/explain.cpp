@@ -172,7 +172,7 @@ Explanation explain_difference(Renderer& renderer, const ExplainInput& in) {
     CauseName other = name_cause(t.mutant, t.shader);
     bool seen = other.term == e.term;
     for (const auto& a : e.also) seen = seen || a.first == other.term;
-    if (!seen) e.also.push_back({other.term, other.phrase});
+    if (!seen && e.also.size() < 2) e.also.push_back({other.term, other.phrase});
   }
   return e;
 }

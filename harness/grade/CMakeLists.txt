@@ -16,7 +16,7 @@ add_library(sc_grade STATIC
   grade_plan.cpp
   grade_run.cpp)
 target_link_libraries(sc_grade
-  PUBLIC sc_run sc_core sc_cases
+  PUBLIC sc_run sc_core sc_cases sc_explain
   PRIVATE sc_render sc_image sc_binding sc_report sc_report_grade sc_lint yaml-cpp nlohmann_json::nlohmann_json
           PkgConfig::LIBZIP)
 

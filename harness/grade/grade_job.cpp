@@ -13,6 +13,7 @@
 #include "image/compare.h"
 #include "image/image_io.h"
 #include "lint/lint.h"
+#include "explain/explain.h"
 #include "run/draw_case.h"
 
 namespace fs = std::filesystem;
@@ -114,6 +115,35 @@ void describe_difference(const Image& theirs, const Image& want, const CaseSpec&
                                        std::string("your image has the wrong colour ") + where +
                                            ": a colour or material term may be taken from the wrong uniform"});
   }
+}
+
+// The object's pixels (those not the clear colour) all one colour, where the
+// expected image shades them: no lighting reached the image, whatever share of
+// pixels happens to fall within the tolerance.
+bool flat_where_shaded(const Image& theirs, const Image& want, const CaseSpec& spec) {
+  if (theirs.width != want.width || theirs.height != want.height || theirs.channels < 3 || want.channels < 3)
+    return false;
+  auto spread = [&](const Image& img, long& object) {
+    double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+    object = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        bool clear = true;
+        for (int c = 0; c < 3; ++c) clear = clear && std::fabs(img.at(x, y, c) - spec.clear[c]) <= 1.0 / 255;
+        if (clear) continue;
+        ++object;
+        for (int c = 0; c < 3; ++c) {
+          double v = std::min(1.0, std::max(0.0, static_cast<double>(img.at(x, y, c))));
+          lo[c] = std::min(lo[c], v), hi[c] = std::max(hi[c], v);
+        }
+      }
+    double s = 0;
+    for (int c = 0; c < 3; ++c) s = std::max(s, hi[c] - lo[c]);
+    return object ? s : 0.0;
+  };
+  long theirs_object = 0, want_object = 0;
+  const double theirs_spread = spread(theirs, theirs_object), want_spread = spread(want, want_object);
+  return theirs_object > 0 && want_object > 0 && theirs_spread <= 1.5 / 255 && want_spread > 16.0 / 255;
 }
 
 }  // namespace
@@ -223,11 +253,7 @@ bool GradeWorker::check(const JobSpec& job, const Image& theirs, GoldenMatch& m,
   return true;
 }
 
-CaseResult GradeWorker::run_case(const JobSpec& job) {
-  const CaseSpec& spec = job.graded->spec;
-  CaseResult r;
-  r.name = spec.name;
-  r.file = spec.file;
+bool GradeWorker::ensure_renderer(const JobSpec& job, CaseResult& r) {
   // The renderer keeps every program it built (and llvmpipe its JIT code): over a
   // class that is hundreds of programs no later job uses, and the worker's
   // address space grows towards the memory limit (~2 MB per program measured).
@@ -246,12 +272,44 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
     if (!gl_) {
       r.verdict = Verdict::error;
       r.message = "cannot render: " + why;
-      return r;
+      return false;
     }
   }
   ++served_;
   last_files_ = job.files;
   r.renderer = gl_->describe();
+  return true;
+}
+
+CaseResult GradeWorker::run_explain(const JobSpec& job) {
+  const CaseSpec& spec = job.graded->spec;
+  CaseResult r;
+  r.name = spec.name + grade_rules::kExplainSuffix;
+  r.file = spec.file;
+  if (!ensure_renderer(job, r)) return r;
+  Image theirs;
+  if (!render_spec(spec, &job.files->vertex, &job.files->fragment, theirs, r)) return r;
+  r.diagnostics.clear();  // the case job has reported them
+  // Which term is wrong, measured: the reference rendered with each candidate mistake.
+  ExplainInput in;
+  in.reference = &spec;
+  in.vertex = job.files->vertex.submitted;
+  in.fragment = job.files->fragment.submitted;
+  in.theirs = &theirs;
+  in.budget_ms = 1e12;  // every candidate: the job's own time limit bounds it
+  Explanation e = explain_difference(*gl_, in);
+  r.verdict = Verdict::pass;
+  if (e.ran) r.diagnostics.push_back(explanation_note(e, in.fragment ? job.files->fragment.display : job.files->vertex.display));
+  return r;
+}
+
+CaseResult GradeWorker::run_case(const JobSpec& job) {
+  const CaseSpec& spec = job.graded->spec;
+  CaseResult r;
+  r.name = spec.name;
+  r.file = spec.file;
+  if (job.explain) return run_explain(job);
+  if (!ensure_renderer(job, r)) return r;
 
   Image theirs;
   if (!render_spec(spec, &job.files->vertex, &job.files->fragment, theirs, r)) return r;
@@ -278,6 +336,10 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
     r.diagnostics.push_back(Diagnostic{job.files->fragment.display, 0, 0, Severity::error, grade_rules::kConstant,
                                        "your render is one flat colour: a blank or constant image earns nothing"});
   } else if (c.outcome == CompareOutcome::fail) {
+    if (flat_where_shaded(shown, want, spec))
+      r.diagnostics.push_back(Diagnostic{job.files->fragment.display, 0, 0, Severity::error, grade_rules::kFlatObject,
+                                         "the cube is one flat colour where the expected image is shaded: no "
+                                         "lighting reaches your image, and a flat cube earns nothing"});
     describe_difference(shown, want, spec, r);
   }
 

@@ -27,6 +27,7 @@ namespace sc::grade {
 
 namespace grade_rules {
 inline constexpr const char* kConstant = "grade-constant-render";  // blank/flat render: earns nothing
+inline constexpr const char* kFlatObject = "grade-flat-object";     // the object is one colour where shading is expected
 inline constexpr const char* kDarker = "grade-darker";             // where it differs, darker than expected
 inline constexpr const char* kBrighter = "grade-brighter";
 inline constexpr const char* kColour = "grade-colour";             // about as bright, wrong hue
@@ -34,6 +35,7 @@ inline constexpr const char* kShape = "grade-shape";               // coverage d
 inline constexpr const char* kInterface = "grade-interface";       // uniforms that do not fit the lab's
 inline constexpr const char* kMemory = "grade-memory";             // out of memory twice, caches dropped
 inline constexpr const char* kLintPrefix = "lint:";                // CaseResult::name of a lint job
+inline constexpr const char* kExplainSuffix = "/explain";          // journal key suffix of an explain job
 }  // namespace grade_rules
 
 struct JobSpec {
@@ -44,6 +46,10 @@ struct JobSpec {
   std::string image_dir;         // where the report's images go; "" = none (hidden cases)
   std::string image_base;        // file name stem for this case's images
   std::string expected_dir;      // where the shared copies of expected images go (written once each)
+  // An explain job: render the student's case again and name the likely cause of
+  // the difference (explain/explain.h); its own job, after the case jobs, so it
+  // never eats into the student's time limit and always tries every candidate.
+  bool explain = false;
 };
 
 class GradeWorker {
@@ -55,6 +61,8 @@ class GradeWorker {
  private:
   CaseResult run_case(const JobSpec& job);
   CaseResult run_lint(const JobSpec& job);
+  CaseResult run_explain(const JobSpec& job);
+  bool ensure_renderer(const JobSpec& job, CaseResult& r);
   bool render_spec(const CaseSpec& spec, const StageFile* vertex, const StageFile* fragment, Image& out,
                    CaseResult& r);
   // Checks the student's render against the reference render, or the goldens

@@ -7,6 +7,7 @@
 #include "grade/grade_plan.h"
 #include "grade/integrity.h"
 #include "grade/scoring.h"
+#include "run/vertex_inputs.h"
 
 namespace fs = std::filesystem;
 
@@ -53,6 +54,35 @@ CaseResult not_graded(const GradedCase& gc, const ExerciseFiles& f) {
 
 void add_unique(Diagnostics& to, const Diagnostic& d, std::set<std::string>& seen) {
   if (seen.insert(format(d)).second) to.push_back(d);
+}
+
+// What draw_case says about the program against the lab's interface.
+bool is_interface_rule(const std::string& rule) {
+  return rule == "unbound-uniform" || rule == "unused-binding" || rule == "vertex-input-location" ||
+         rule == grade_rules::kInterface;
+}
+
+// A binding finding as the student reads it: at the uniform's declaration in their
+// file when it is there, otherwise on no file (case files are the grader's, and a
+// hidden case's path would name it).
+Diagnostic for_student(Diagnostic d, const ExerciseFiles& f) {
+  if (d.file == f.vertex.display || d.file == f.fragment.display) return d;
+  d.file.clear();
+  d.line = d.column = 0;
+  if (d.rule != "unbound-uniform") return d;
+  size_t a = d.message.find('\''), b = a == std::string::npos ? a : d.message.find('\'', a + 1);
+  if (b == std::string::npos) return d;
+  const std::string name = d.message.substr(a + 1, b - a - 1);
+  for (const StageFile* s : {&f.fragment, &f.vertex}) {
+    if (!s->submitted) continue;
+    auto [line, col] = find_declaration(s->text, name, "uniform");
+    if (line == 0) continue;
+    d.file = s->display;
+    d.line = line;
+    d.column = col;
+    break;
+  }
+  return d;
 }
 
 }  // namespace
@@ -109,10 +139,11 @@ std::vector<Job> plan_jobs(const Assignment& a, const std::vector<Submission>& s
 }
 
 GradeBook collect(const Assignment& a, const std::vector<Submission>& subs, const std::vector<Job>& jobs,
-                  const Journal& journal, double timeout, const fs::path& outp) {
+                  const Journal& journal, double timeout, const fs::path& outp, const Journal* explanations) {
   GradeBook book;
   book.assignment = &a;
   book.timeout_s = timeout;
+  book.out_dir = outp.string();
   book.jobs_total = static_cast<int>(jobs.size());
   std::map<std::string, size_t> job_of;
   for (size_t i = 0; i < jobs.size(); ++i) job_of[jobs[i].key] = i;
@@ -124,14 +155,20 @@ GradeBook collect(const Assignment& a, const std::vector<Submission>& subs, cons
       ExerciseOutcome eo;
       eo.exercise = &ex;
       eo.files = &sub.exercises[e];
-      std::set<std::string> seen_compiler, seen_lint;
+      std::set<std::string> seen_compiler, seen_lint, seen_interface;
       for (const GradedCase& gc : ex.cases) {
         CaseOutcome co;
         co.graded = &gc;
         const CaseResult* r = nullptr;
         auto it = job_of.find(sub.id + "/" + gc.spec.name);
         if (it != job_of.end()) r = journal.find(jobs[it->second].key, jobs[it->second].hash);
-        if (r) co.result = *r;
+        if (r) {
+          co.result = *r;
+          const Job& job = jobs[it->second];
+          if (explanations)
+            if (const CaseResult* e = explanations->find(job.key + grade_rules::kExplainSuffix, job.hash))
+              co.result.diagnostics.insert(co.result.diagnostics.end(), e->diagnostics.begin(), e->diagnostics.end());
+        }
         else if (!eo.files->ok) co.result = not_graded(gc, *eo.files);
         else {
           co.result.name = gc.spec.name;
@@ -146,10 +183,12 @@ GradeBook collect(const Assignment& a, const std::vector<Submission>& subs, cons
           if (w.size() > 9 && w.compare(w.size() - 9, 9, ".diff.png") == 0) co.diff_image = "images/" + base + ".diff.png";
           if (fs::path(w).parent_path() == outp / "expected") co.expected_image = "../../expected/" + fs::path(w).filename().string();
         }
-        for (const Diagnostic& d : co.result.diagnostics)
-          if (d.rule.rfind("grade-", 0) != 0 &&
-              (d.file == eo.files->vertex.display || d.file == eo.files->fragment.display))
+        for (const Diagnostic& d : co.result.diagnostics) {
+          if (is_interface_rule(d.rule)) add_unique(eo.interface, for_student(d, *eo.files), seen_interface);
+          else if (d.rule.rfind("grade-", 0) != 0 && d.rule.rfind("cause-", 0) != 0 &&
+                   (d.file == eo.files->vertex.display || d.file == eo.files->fragment.display))
             add_unique(eo.compiler, d, seen_compiler);
+        }
         eo.points += co.score.points;
         eo.max_points += co.score.max_points;
         eo.cases.push_back(std::move(co));

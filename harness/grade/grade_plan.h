@@ -30,7 +30,10 @@ std::vector<Job> plan_jobs(const Assignment& a, const std::vector<Submission>& s
 // Every student's outcome from the journal (and the file problems of those with
 // nothing to run), scored; plus the near-identical pairs. Image paths are made
 // relative to each student's folder under `out_dir`.
+// `explanations`: the explain jobs' journal (keys "ID/CASE/explain"); their notes
+// join the case's diagnostics.
 GradeBook collect(const Assignment& a, const std::vector<Submission>& subs, const std::vector<Job>& jobs,
-                  const Journal& journal, double timeout_s, const std::filesystem::path& out_dir);
+                  const Journal& journal, double timeout_s, const std::filesystem::path& out_dir,
+                  const Journal* explanations = nullptr);
 
 }  // namespace sc::grade

@@ -185,6 +185,55 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     r.file = j.graded >= 0 ? specs[k].graded->spec.file : "";
     return r;
   };
+  // The grader's own limits must let the reference shaders render: otherwise every
+  // student would read "crash" or "memory" for a limit the instructor set too low.
+  if (!todo.empty()) {
+    ExerciseFiles own;  // no stage submitted: each case's own (reference) shaders
+    own.ok = true;
+    std::vector<JobSpec> checks;
+    for (const Exercise& e : a.exercises) {
+      JobSpec j;
+      j.exercise = &e;
+      j.graded = &e.cases.front();
+      j.files = &own;
+      j.reference = reference;
+      checks.push_back(j);
+    }
+    PoolOptions first = pool;
+    first.jobs = std::min<int>(opt.jobs, static_cast<int>(checks.size()));
+    auto checker = std::make_shared<std::unique_ptr<GradeWorker>>();
+    std::string problem;
+    run_pool(
+        checks.size(), first,
+        [&, checker](size_t k) -> CaseResult {
+          if (!*checker) *checker = std::make_unique<GradeWorker>(setup.renderer);
+          return (*checker)->run(checks[k]);
+        },
+        [&](size_t k) {
+          CaseResult r;
+          r.name = checks[k].graded->spec.name;
+          return r;
+        },
+        [&](size_t k, CaseResult&& r) {
+          bool out_of_memory = false;
+          for (const Diagnostic& d : r.diagnostics) out_of_memory = out_of_memory || d.rule == grade_rules::kMemory;
+          if (!problem.empty() || !(r.verdict == Verdict::crash || r.verdict == Verdict::timeout || out_of_memory))
+            return;
+          const std::string limit =
+              out_of_memory || r.verdict == Verdict::crash
+                  ? "the memory limit (" + (memory > 0 ? std::to_string(memory) + " MiB" : std::string("none")) + ") is too low for the lab's own shaders: "
+                                                                          "raise --memory-limit"
+                  : "the time limit (" + std::to_string(timeout) + " s) is too short for the lab's own shaders: "
+                                                                   "raise --timeout";
+          problem = "the reference shaders of case '" + checks[k].graded->spec.name + "' do not render under the "
+                    "grader's limits (" + verdict_name(r.verdict) + (r.message.empty() ? "" : ": " + r.message) +
+                    "): " + limit + "; nobody was graded";
+        });
+    if (!problem.empty()) {
+      err << format(make_error(opt.assignment, 0, 0, "grade-limits", problem)) << "\n";
+      return to_int(ExitStatus::usage);
+    }
+  }
   bool journal_failed = false;
   // Interrupted: what finished is in the journal and in the outputs below; the
   // rest is graded by the next run (the journal resumes it).
@@ -204,8 +253,69 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   if (!journal.sync(why))
     err << format(make_error(journal_path, 0, 0, "grade-io", "cannot sync the journal: " + why)) << "\n";
 
-  // Everything below is rebuilt from the journal alone.
-  GradeBook book = collect(a, subs, jobs, journal, timeout, outp);
+  // Second pass: name the likely cause of each failing visible image. Explain jobs
+  // have a journal of their own (explain.jsonl, resumed the same way) and a time
+  // limit of their own, so they never eat into a student's and always try every
+  // candidate: the same submission always gets the same explanation.
+  Journal explained;
+  const std::string explain_path = (outp / "explain.jsonl").string();
+  if (opt.fresh) fs::remove(explain_path, ec);
+  if (!explained.open(explain_path, why)) {
+    err << format(make_error(explain_path, 0, 0, "usage", "cannot open the journal: " + why)) << "\n";
+    return to_int(ExitStatus::usage);
+  }
+  if (opt.explain && !ran.interrupted) {
+    std::vector<JobSpec> ex;
+    std::vector<const Job*> ex_job;
+    for (const Job& j : jobs) {
+      if (j.graded < 0) continue;
+      const GradedCase& gc = a.exercises[j.exercise].cases[static_cast<size_t>(j.graded)];
+      const CaseResult* r = journal.find(j.key, j.hash);
+      if (gc.visibility == Visibility::hidden || !r || r->verdict != Verdict::fail) continue;
+      bool constant = false;
+      for (const Diagnostic& d : r->diagnostics) constant = constant || d.rule == grade_rules::kConstant;
+      if (constant || explained.find(j.key + grade_rules::kExplainSuffix, j.hash)) continue;
+      JobSpec sp;
+      sp.exercise = &a.exercises[j.exercise];
+      sp.graded = &gc;
+      sp.files = &subs[j.student].exercises[j.exercise];
+      sp.explain = true;
+      ex.push_back(sp);
+      ex_job.push_back(&j);
+    }
+    if (!ex.empty()) {
+      PoolOptions ep = pool;
+      ep.timeout_s = std::max(60.0, 6 * timeout);
+      if (!opt.quiet) out << "naming the likely cause of " << ex.size() << " failing image" << (ex.size() == 1 ? "" : "s") << "\n";
+      PoolRun eran = run_pool(
+          ex.size(), ep,
+          [&, worker](size_t k) -> CaseResult {
+            if (!*worker) *worker = std::make_unique<GradeWorker>(setup.renderer);
+            return (*worker)->run(ex[k]);
+          },
+          [&](size_t k) {
+            CaseResult r;
+            r.name = ex[k].graded->spec.name + grade_rules::kExplainSuffix;
+            return r;
+          },
+          [&](size_t k, CaseResult&& r) {
+            if (r.verdict == Verdict::interrupted) return;
+            std::string jerr;
+            if (!explained.append(ex_job[k]->key + grade_rules::kExplainSuffix, ex_job[k]->hash, r, jerr) &&
+                !journal_failed) {
+              err << format(make_error(explain_path, 0, 0, "grade-io", "cannot append to the journal: " + jerr))
+                  << "\n";
+              journal_failed = true;
+            }
+          });
+      if (eran.interrupted) ran = eran;
+    }
+  }
+  if (!explained.sync(why))
+    err << format(make_error(explain_path, 0, 0, "grade-io", "cannot sync the journal: " + why)) << "\n";
+
+  // Everything below is rebuilt from the journals alone.
+  GradeBook book = collect(a, subs, jobs, journal, timeout, outp, &explained);
   book.jobs_run = static_cast<int>(todo.size());
   book.jobs_resumed = static_cast<int>(jobs.size() - todo.size());
   book.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -21,6 +21,7 @@ struct GradeOptions {
   long memory_limit_mb = -1;   // -1: the assignment's, else kDefaultMemoryLimitMb; 0: none
   bool reference = false;      // force `expected: reference`
   bool lint = true;
+  bool explain = true;         // name the likely cause of each failing image (explain/explain.h)
   bool fresh = false;          // ignore (and replace) an existing journal
   bool quiet = false;
   int progress = -1;           // -1 auto (a terminal), 0 plain lines, 1 bar

@@ -24,6 +24,11 @@ struct ExerciseOutcome {
   const ExerciseFiles* files = nullptr;
   std::vector<CaseOutcome> cases;
   Diagnostics compiler;   // Mesa's messages, once per exercise (not once per case)
+  // How the student's program meets the lab's interface, once per exercise: uniforms
+  // the lab never sets (with "did you mean"), values the program does not read,
+  // vertex inputs at locations the cube does not feed. On the student's own file
+  // and line where the declaration is found; never naming a case file.
+  Diagnostics interface;
   Diagnostics lint;       // sc_lint findings
   bool lint_ran = false;
   double points = 0, max_points = 0;
@@ -50,6 +55,7 @@ struct GradeBook {
   int jobs_total = 0, jobs_run = 0, jobs_resumed = 0;
   double wall_ms = 0;
   std::string renderer;
+  std::string out_dir;     // where the students' folders are (images are read from there for inline use)
 };
 
 }  // namespace sc::grade

@@ -32,7 +32,7 @@ double partial_credit(const Scoring& s, double failing_share) {
 
 const std::vector<std::string>& failure_categories() {
   static const std::vector<std::string> c = {"compile_error", "link_error", "timeout", "crash", "nonfinite",
-                                             "blank", "darker", "brighter", "colour", "shape", "interface",
+                                             "blank", "flat", "darker", "brighter", "colour", "shape", "interface",
                                              "memory", "missing_file", "fail", "error"};
   return c;
 }
@@ -44,6 +44,7 @@ std::string category_phrase(const std::string& c) {
   if (c == "crash") return "the renderer crashed on the shader";
   if (c == "nonfinite") return "NaN or Inf pixels";
   if (c == "blank") return "the render is blank (one flat colour)";
+  if (c == "flat") return "the cube is one flat colour (no lighting reaches the image)";
   if (c == "darker") return "the image is too dark where it differs (a light term missing or too weak)";
   if (c == "brighter") return "the image is too bright where it differs (a term added twice or too strong)";
   if (c == "colour") return "the colour is wrong where it differs (a term from the wrong uniform)";
@@ -86,6 +87,12 @@ CaseScore score_without_hint(const GradedCase& gc, const CaseResult& r, double t
       if (has_rule(r, grade_rules::kConstant)) {
         s.category = "blank";
         s.reason = "your render is one flat colour: a blank or constant image earns nothing";
+        return s;
+      }
+      if (has_rule(r, grade_rules::kFlatObject)) {
+        s.category = "flat";
+        s.reason = "the cube is one flat colour where the expected image is shaded: no lighting reaches your "
+                   "image, so it earns nothing however few pixels differ";
         return s;
       }
       if (has_rule(r, grade_rules::kInterface)) {

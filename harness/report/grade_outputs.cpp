@@ -90,6 +90,7 @@ std::string results_json(const GradeBook& g) {
               {"identical_to_starter", e.files->identical_to_starter},
               {"problems", diags_json(e.files->problems)},
               {"compiler", diags_json(e.compiler)},
+              {"interface", diags_json(e.interface)},
               {"lint", diags_json(e.lint)},
               {"lint_ran", e.lint_ran}};
       json cases = json::array();
@@ -117,6 +118,10 @@ std::string results_json(const GradeBook& g) {
         for (const Diagnostic& d : r.diagnostics)
           if (d.rule.rfind("grade-", 0) == 0) notes.push_back(d);
         jc["notes"] = diags_json(notes);
+        // The measured likely cause (explain/explain.h): term and sentence, or none close.
+        for (const Diagnostic& d : r.diagnostics)
+          if (d.rule.rfind("cause-", 0) == 0 && c.graded->visibility != Visibility::hidden)
+            jc["cause"] = {{"term", d.rule == "cause-none" ? "" : d.rule.substr(6)}, {"message", d.message}};
         cases.push_back(jc);
       }
       je["cases"] = cases;
@@ -232,49 +237,60 @@ std::string summary_md(const GradeBook& g) {
 }
 
 std::string gradescope_json(const GradeBook& g, const StudentOutcome& s) {
+  // Gradescope's results.json (https://gradescope-autograders.readthedocs.io, "Autograder
+  // Specifications"): per test name, score, max_score, status, output, output_format,
+  // visibility; at the top score, execution_time, output, output_format, visibility,
+  // stdout_visibility, tests. Outputs are HTML so the student sees the images inline.
+  auto h = [](const std::string& t) {
+    std::string o;
+    for (char c : t) {
+      if (c == '&') o += "&amp;";
+      else if (c == '<') o += "&lt;";
+      else if (c == '>') o += "&gt;";
+      else if (c == '"') o += "&quot;";
+      else o += c;
+    }
+    return o;
+  };
   json tests = json::array();
   for (const ExerciseOutcome& e : s.exercises) {
     for (const CaseOutcome& c : e.cases) {
       bool hidden = c.graded->visibility == Visibility::hidden;
-      std::string out = case_output_md(c, false);
+      std::string out = case_output_html(g, s, c, true);
       if (!hidden && !c.score.passed) {
-        // Compile and lint findings travel with each failing case, so the student
-        // sees them next to the verdict they explain.
+        // File problems, compiler messages and interface findings travel with each
+        // failing case, so the student sees them next to the verdict they explain.
         Diagnostics shown = e.files->problems;
         shown.insert(shown.end(), e.compiler.begin(), e.compiler.end());
-        if (!shown.empty()) {
-          out += "\n```\n";
-          for (const Diagnostic& d : shown) out += format(d) + "\n";
-          out += "```\n";
-        }
+        shown.insert(shown.end(), e.interface.begin(), e.interface.end());
+        if (!shown.empty()) out += "<pre>" + h(findings_text(e, shown)) + "</pre>\n";
       }
       tests.push_back({{"name", e.exercise->name + ": " + c.graded->spec.name},
                        {"score", round2(c.score.points)},
                        {"max_score", round2(c.score.max_points)},
                        {"status", c.score.passed ? "passed" : "failed"},
                        {"output", out},
-                       {"output_format", "md"},
+                       {"output_format", "html"},
                        {"visibility", visibility_name(c.graded->visibility)}});
     }
     if (e.lint_ran && !e.lint.empty()) {
-      std::string out = "```\n";
-      for (const Diagnostic& d : e.lint) out += format(d) + "\n";
-      out += "```\n";
       tests.push_back({{"name", e.exercise->name + ": lint"},
                        {"score", 0},
                        {"max_score", 0},
                        {"status", "passed"},
-                       {"output", "Lint findings (no points; they often explain a failing case):\n\n" + out},
-                       {"output_format", "md"},
+                       {"output", "<p>Lint findings (no points; they often explain a failing case):</p><pre>" +
+                                      h(findings_text(e, e.lint)) + "</pre>"},
+                       {"output_format", "html"},
                        {"visibility", "visible"}});
     }
   }
-  std::string output = "**" + g.assignment->title + "**: " + points_text(s.points) + " / " + points_text(s.max_points) +
-                       " points.";
-  for (const Diagnostic& d : s.submission->problems) output += "\n\n" + format(d);
+  std::string output = "<p><b>" + h(g.assignment->title) + "</b>: " + points_text(s.points) + " / " +
+                       points_text(s.max_points) + " points.</p>";
+  for (const Diagnostic& d : s.submission->problems) output += "<p>" + h(format(d)) + "</p>";
   json j{{"score", round2(s.points)},
+         {"execution_time", static_cast<long>(std::lround(g.wall_ms / 1000.0))},
          {"output", output},
-         {"output_format", "md"},
+         {"output_format", "html"},
          {"visibility", "visible"},
          {"stdout_visibility", "hidden"},
          {"tests", tests}};

@@ -25,5 +25,12 @@ std::string points_text(double p);          // "2", "1.25"
 std::string csv_field(const std::string& s);
 // The Markdown shown for one case (verdict only for hidden cases).
 std::string case_output_md(const CaseOutcome& c, bool with_images);
+// The same as HTML; with `inline_images` the expected | yours | difference images
+// are embedded as base64 PNG data (Gradescope shows no files), read from the
+// student's folder under g.out_dir.
+std::string case_output_html(const GradeBook& g, const StudentOutcome& s, const CaseOutcome& c, bool inline_images);
+// A findings block (file:line:col: severity: message [rule] with the source line
+// and a caret), as the reports print it.
+std::string findings_text(const ExerciseOutcome& e, const Diagnostics& ds);
 
 }  // namespace sc::grade

@@ -1,6 +1,7 @@
 // report.md and report.html for one student: findings first (files, compiler,
 // lint), then per case the verdict, points and why, with expected | yours |
 // difference images side by side. Hidden cases show their verdict only.
+#include <filesystem>
 #include <sstream>
 
 #include "grade/grade_job.h"
@@ -66,12 +67,71 @@ std::vector<const Diagnostic*> notes_of(const CaseOutcome& c) {
   std::vector<const Diagnostic*> v;
   for (const Diagnostic& d : c.result.diagnostics)
     if (d.rule == grade_rules::kDarker || d.rule == grade_rules::kBrighter || d.rule == grade_rules::kColour ||
-        d.rule == grade_rules::kShape || d.rule == grade_rules::kInterface)
+        d.rule == grade_rules::kShape || d.rule == grade_rules::kInterface || d.rule == grade_rules::kFlatObject ||
+        d.rule.rfind("cause-", 0) == 0)
       v.push_back(&d);
   return v;
 }
 
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                 static_cast<unsigned char>(bytes[i + 2]);
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
+  }
+  if (i + 1 == bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += {k[v >> 18], k[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == bytes.size()) {
+    unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+// An <img> source: the relative path, or the PNG itself as a data URI.
+std::string image_src(const GradeBook& g, const StudentOutcome& s, const std::string& rel, bool inline_images) {
+  if (!inline_images) return rel;
+  std::string bytes;
+  std::filesystem::path p = std::filesystem::path(g.out_dir) / "students" / s.submission->id / rel;
+  if (!read_text_file(p.lexically_normal().string(), bytes)) return "";
+  return "data:image/png;base64," + base64(bytes);
+}
+
 }  // namespace
+
+std::string findings_text(const ExerciseOutcome& e, const Diagnostics& ds) { return findings_block(e, ds); }
+
+std::string case_output_html(const GradeBook& g, const StudentOutcome& s, const CaseOutcome& c, bool inline_images) {
+  std::ostringstream os;
+  auto h = html_escape;
+  if (c.graded->visibility == Visibility::hidden) {
+    os << "<p><b>" << verdict_word(c) << "</b> (a hidden case: only its verdict is shown)</p>\n";
+    return os.str();
+  }
+  os << "<p><b>" << verdict_word(c) << "</b>, " << points_text(c.score.points) << " / "
+     << points_text(c.score.max_points) << " points: " << h(c.score.reason) << "</p>\n";
+  if (!c.graded->spec.description.empty())
+    os << "<p><i>What it checks:</i> " << h(c.graded->spec.description) << "</p>\n";
+  for (const Diagnostic* d : notes_of(c)) os << "<p>&bull; " << h(d->message) << "</p>\n";
+  auto img = [&](const std::string& rel, const char* alt) {
+    std::string src = image_src(g, s, rel, inline_images);
+    return src.empty() ? std::string("(not available)")
+                       : "<img src=\"" + h(src) + "\" alt=\"" + alt + "\" width=\"256\">";
+  };
+  if (c.yours_image.empty() && !c.expected_image.empty()) {
+    os << "<table class=\"img\"><tr><th>expected (yours matches it)</th></tr><tr><td>" << img(c.expected_image, "expected")
+       << "</td></tr></table>\n";
+  } else if (!c.yours_image.empty()) {
+    os << "<table class=\"img\"><tr><th>expected</th><th>yours</th><th>difference (x8)</th></tr><tr><td>"
+       << img(c.expected_image, "expected") << "</td><td>" << img(c.yours_image, "yours") << "</td><td>"
+       << (c.diff_image.empty() ? std::string("(none)") : img(c.diff_image, "difference")) << "</td></tr></table>\n";
+  }
+  return os.str();
+}
 
 std::string case_output_md(const CaseOutcome& c, bool with_images) {
   std::ostringstream os;
@@ -113,6 +173,8 @@ std::string student_report_md(const GradeBook& g, const StudentOutcome& s) {
     if (!e.files->problems.empty())
       os << "\n### Your files\n\n```\n" << fence_safe(findings_block(e, e.files->problems)) << "```\n";
     if (!e.compiler.empty()) os << "\n### Compiler\n\n```\n" << fence_safe(findings_block(e, e.compiler)) << "```\n";
+    if (!e.interface.empty())
+      os << "\n### Your shaders and the lab's interface\n\n```\n" << fence_safe(findings_block(e, e.interface)) << "```\n";
     if (e.lint_ran) {
       if (e.lint.empty()) os << "\n### Lint\n\nNo lint findings.\n";
       else os << "\n### Lint\n\n```\n" << fence_safe(findings_block(e, e.lint)) << "```\n";
@@ -154,6 +216,8 @@ std::string student_report_html(const GradeBook& g, const StudentOutcome& s) {
       os << "<p class=\"fail\"><b>Unchanged starter code</b>: these files are the starter code as handed out.</p>\n";
     if (!e.files->problems.empty()) os << "<h3>Your files</h3><pre>" << h(findings_block(e, e.files->problems)) << "</pre>\n";
     if (!e.compiler.empty()) os << "<h3>Compiler</h3><pre>" << h(findings_block(e, e.compiler)) << "</pre>\n";
+    if (!e.interface.empty())
+      os << "<h3>Your shaders and the lab's interface</h3><pre>" << h(findings_block(e, e.interface)) << "</pre>\n";
     if (e.lint_ran)
       os << "<h3>Lint</h3>" << (e.lint.empty() ? "<p>No lint findings.</p>" : "<pre>" + h(findings_block(e, e.lint)) + "</pre>")
          << "\n";

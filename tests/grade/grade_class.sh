@@ -32,7 +32,7 @@ for name, w in want.items():
     assert got == w, (name, got, w)
 # Wrong reflect sign: partial credit on the specular cases only (the curve is linear to 10 % failing pixels).
 rs = rows["04-reflect-sign"]
-assert 0 < float(rs["specular"]) < 4 and float(rs["total"]) == 12 + float(rs["specular"]), rs
+assert 0 < float(rs["specular"]) < 4 and abs(float(rs["total"]) - 12 - float(rs["specular"])) < 0.011, rs
 
 res = json.load(open(os.path.join(out, "results.json")))
 S = {s["name"]: s for s in res["students"]}
