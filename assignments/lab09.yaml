@@ -3,6 +3,10 @@
 #
 #   shadercheck grade assignments/lab09.yaml --submissions SUBMISSIONS --out grades
 #
+# Hints are keyed by a failure category (darker, brighter, ...) or by the term a
+# failing image measurably gets wrong (ambient, specular, shininess, ...; the
+# measured term wins over the category: docs/GRADING.md).
+#
 # Each student submits a vertex and a fragment shader per example, named after
 # the example (specular.frag, ...); looser names are accepted in the order given.
 #
@@ -41,6 +45,8 @@ exercises:
         hints:
           darker: "too little light on the lit faces: diffuse term missing, lightDir not normalised or reversed"
           brighter: "too much light: ambient strength wrong or a term added twice"
+          ambient: "the ambient term: ambientStrength is 0.1, times lightColor"
+          light-colour: "every term is multiplied by lightColor: check each one uses it"
       - case: ../cases/basic_lighting/basic-lit-away.yaml
         points: 1
         hints:
@@ -58,6 +64,10 @@ exercises:
           darker: "the highlight is missing or too weak: check reflect(-lightDir, norm) and viewPos - FragPos"
           brighter: "the highlight is too strong or too wide: check the strength 0.5 and the shininess 32"
           nonfinite: "pow() of a negative base: use pow(max(dot(viewDir, reflectDir), 0.0), 32.0)"
+          ambient: "the ambient term: ambientStrength is 0.1, times lightColor"
+          specular: "the specular term: specularStrength 0.5 * spec * lightColor, added before the product with objectColor"
+          shininess: "the shininess is 32: pow(max(dot(viewDir, reflectDir), 0.0), 32)"
+          reflection: "reflect(-lightDir, norm): reflect() wants the direction from the light to the fragment"
       - {case: ../cases/specular/specular-oblique.yaml, points: 2, visibility: hidden}
   - name: materials
     title: "Example 23: materials and light properties"

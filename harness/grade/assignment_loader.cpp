@@ -10,6 +10,7 @@
 #include "cases/case_loader.h"
 #include "core/text_util.h"
 #include "grade/assignment.h"
+#include "explain/cause_names.h"
 #include "grade/scoring.h"
 
 namespace fs = std::filesystem;
@@ -143,7 +144,10 @@ class Reader : public YamlReader {
   }
 
   void hints(const YAML::Node& n, const std::string& key, std::map<std::string, std::string>& out) {
-    if (!check_map(n, key, failure_categories())) return;
+    // A failure category ("darker") or a measured cause's term ("ambient", explain/cause_names.h).
+    std::vector<std::string> keys = failure_categories();
+    keys.insert(keys.end(), cause_terms().begin(), cause_terms().end());
+    if (!check_map(n, key, keys)) return;
     for (auto it = n.begin(); it != n.end(); ++it) {
       std::string text;
       if (this->text(it->second, key + "." + it->first.Scalar(), text)) out[it->first.Scalar()] = text;

@@ -61,10 +61,20 @@ namespace {
 CaseScore score_without_hint(const GradedCase& gc, const CaseResult& r, double timeout_s);
 }
 
+std::string measured_cause(const CaseResult& r) {
+  for (const Diagnostic& d : r.diagnostics)
+    if (d.rule.rfind("cause-", 0) == 0 && d.rule != "cause-none") return d.rule.substr(6);
+  return "";
+}
+
 CaseScore score_case(const GradedCase& gc, const CaseResult& r, double timeout_s) {
   CaseScore s = score_without_hint(gc, r, timeout_s);
-  auto hint = gc.hints.find(s.category);
-  if (!s.passed && hint != gc.hints.end()) s.reason += ". Likely: " + hint->second;
+  if (s.passed) return s;
+  // A measured cause beats a guess from brighter/darker: the instructor's hint for
+  // that term if there is one, and never a category hint that may blame another term.
+  const std::string term = measured_cause(r);
+  auto hint = gc.hints.find(term.empty() ? s.category : term);
+  if (hint != gc.hints.end()) s.reason += ". Likely: " + hint->second;
   return s;
 }
 

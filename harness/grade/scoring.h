@@ -18,7 +18,12 @@ struct CaseScore {
   std::string reason;     // one sentence for the student
 };
 
+// The reason ends with the instructor's hint: for the measured cause's term when the
+// result has one (explain/), else for the failure category.
 CaseScore score_case(const GradedCase& gc, const CaseResult& r, double timeout_s);
+
+// The term of the result's measured cause ("ambient"), or "" when none was found.
+std::string measured_cause(const CaseResult& r);
 
 // The partial-credit curve alone: fraction of the points for a failing share of pixels.
 double partial_credit(const Scoring& s, double failing_share);

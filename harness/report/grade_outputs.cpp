@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "report/grade_report.h"
+#include "grade/scoring.h"
 #include "report/diagnostic_json.h"
 
 namespace sc::grade {
@@ -196,6 +197,20 @@ std::string summary_md(const GradeBook& g) {
           if (ranked.size() > 1) common += " (" + std::to_string(ranked[k].second) + ")";
         }
         if (ranked.size() > 3) common += "; ...";
+        // What the failing images measurably got wrong (explain/), commonest first.
+        std::map<std::string, int> terms;
+        for (const StudentOutcome& st : g.students) {
+          const CaseOutcome& c = st.exercises[ei].cases[ci];
+          std::string t = c.score.passed ? "" : measured_cause(c.result);
+          if (!t.empty()) ++terms[t];
+        }
+        if (!terms.empty()) {
+          std::vector<std::pair<std::string, int>> rt(terms.begin(), terms.end());
+          std::stable_sort(rt.begin(), rt.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+          common += "; measured cause:";
+          for (size_t k = 0; k < rt.size() && k < 3; ++k)
+            common += std::string(k ? "," : "") + " " + rt[k].first + " (" + std::to_string(rt[k].second) + ")";
+        }
       }
       os << "| " << e.name << " | " << e.cases[ci].spec.name << " | " << passed << " / " << n << " | " << common
          << " |\n";

@@ -56,6 +56,8 @@ assert c["category"] == "flat" and c["points"] == 0, c
 c = case("ambient02", "specular-highlight")
 assert c["cause"]["term"] == "ambient", c.get("cause")
 assert "0.2" in c["cause"]["message"], c["cause"]
+# The hint follows the measured term, not brighter/darker ("check the strength 0.5 and the shininess 32").
+assert "ambientStrength is 0.1" in c["reason"] and "shininess 32" not in c["reason"], c["reason"]
 PY
 grep -qF "Your shaders and the lab's interface" "$TMP/g/students/location2/report.md" || fail "report.md lacks the interface section"
 grep -qF "likely cause (ambient)" "$TMP/g/students/ambient02/report.md" || fail "report.md lacks the cause"
