@@ -10,3 +10,7 @@ foreach(t class resume gradescope memory handout limits)
   add_test(NAME grade.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/grade_${t}.sh)
   set_tests_properties(grade.${t} PROPERTIES ENVIRONMENT "${GRADE_ENV}" TIMEOUT 120)
 endforeach()
+# grade.class checks that a hung shader is cut at its 2 s limit (2-3 s) and grades
+# everything else under that limit too: sharing the two cores with other tests
+# made its compiles and kills miss the limit.
+set_tests_properties(grade.class PROPERTIES RUN_SERIAL TRUE)
