@@ -3,8 +3,19 @@
 #
 #   shadercheck grade assignments/lab09.yaml --submissions SUBMISSIONS --out grades
 #
+# Hints are keyed by a failure category (darker, brighter, ...) or by the term a
+# failing image measurably gets wrong (ambient, specular, shininess, ...; the
+# measured term wins over the category: docs/GRADING.md).
+#
 # Each student submits a vertex and a fragment shader per example, named after
 # the example (specular.frag, ...); looser names are accepted in the order given.
+#
+# The default grades what the handout teaches: a student who copies its code gets
+# every point (tests/grade/handout/, ctest grade.handout). The handout writes
+# Normal = aNormal and never introduces the normal matrix, so no default case
+# rotates the model (oblique views come from the camera); the cases that need the
+# normal matrix are the `normal_matrix` extension at the end, off until you set
+# `enabled: true` (docs/GRADING.md, "The handout is the specification").
 name: lab09
 title: "Lab 9: lighting and materials"
 expected: golden          # or `reference`: render shaders/ with each case instead of golden/
@@ -34,11 +45,13 @@ exercises:
         hints:
           darker: "too little light on the lit faces: diffuse term missing, lightDir not normalised or reversed"
           brighter: "too much light: ambient strength wrong or a term added twice"
+          ambient: "the ambient term: ambientStrength is 0.1, times lightColor"
+          light-colour: "every term is multiplied by lightColor: check each one uses it"
       - case: ../cases/basic_lighting/basic-lit-away.yaml
         points: 1
         hints:
           darker: "the face turned away from the light is darker than ambient: use max(dot(norm, lightDir), 0.0)"
-      - {case: ../cases/basic_lighting/basic-lit-rotated.yaml, points: 2, visibility: hidden}
+      - {case: ../cases/basic_lighting/basic-lit-translated.yaml, points: 2, visibility: hidden}
   - name: specular
     title: "Example 22: specular (Phong) lighting"
     files:
@@ -51,6 +64,10 @@ exercises:
           darker: "the highlight is missing or too weak: check reflect(-lightDir, norm) and viewPos - FragPos"
           brighter: "the highlight is too strong or too wide: check the strength 0.5 and the shininess 32"
           nonfinite: "pow() of a negative base: use pow(max(dot(viewDir, reflectDir), 0.0), 32.0)"
+          ambient: "the ambient term: ambientStrength is 0.1, times lightColor"
+          specular: "the specular term: specularStrength 0.5 * spec * lightColor, added before the product with objectColor"
+          shininess: "the shininess is 32: pow(max(dot(viewDir, reflectDir), 0.0), 32)"
+          reflection: "reflect(-lightDir, norm): reflect() wants the direction from the light to the fragment"
       - {case: ../cases/specular/specular-oblique.yaml, points: 2, visibility: hidden}
   - name: materials
     title: "Example 23: materials and light properties"
@@ -68,3 +85,22 @@ exercises:
       - {case: ../cases/materials/materials-emerald-away.yaml, points: 1}
       - {case: ../cases/materials/materials-light-t1_0.yaml, points: 1}
       - {case: ../cases/materials/materials-light-t2_2.yaml, points: 1, visibility: hidden}
+  # Extension (not in the handout): the normal matrix. Set enabled: true to grade it.
+  - name: normal_matrix
+    title: "Extension: the normal matrix"
+    enabled: false
+    files:
+      # The student's vertex shader with the normal matrix, drawn with the lab's own
+      # fragment shaders: a file of its own, else the one of the latest example.
+      vertex: [normal_matrix.vert|normal_matrix.vs, "*normal*.vert|*normal*.vs", materials.vert|materials.vs, specular.vert|specular.vs, basic_lighting.vert|basic_lighting.vs]
+    scoring: pass_fail
+    cases:
+      - case: ../cases/normal_matrix/basic-lit-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}
+      - case: ../cases/normal_matrix/specular-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}
+      - case: ../cases/normal_matrix/materials-rotated.yaml
+        points: 1
+        hints: {shape: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", darker: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", brighter: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", colour: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale", fail: "the model is rotated, so the normals must turn with it: Normal = mat3(transpose(inverse(model))) * aNormal. Normal = aNormal (the handout's line) is only right while the model is not rotated; mat3(model) alone is wrong under a non-uniform scale"}

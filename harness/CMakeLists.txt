@@ -79,6 +79,7 @@ target_link_libraries(sc_pool PUBLIC sc_core sc_result)
 
 add_library(sc_run STATIC
   run/draw_case.cpp
+  run/vertex_inputs.cpp
   run/case_runner.cpp
   run/golden_digests.cpp
   run/golden_match.cpp
@@ -108,4 +109,5 @@ target_compile_definitions(shadercheck-engine PRIVATE SHADERCHECK_VERSION="${PRO
 # Later layers: each folder's CMakeLists.txt defines its library and adds its
 # command sources to shadercheck-engine (target_sources + target_link_libraries).
 add_subdirectory(accuracy)
+add_subdirectory(explain)
 add_subdirectory(grade)

@@ -33,7 +33,7 @@ git checkout -q HEAD -- shaders/basic_lighting.frag
 printf '\n// a comment\n' >>shaders/materials.frag
 git add shaders/materials.frag
 expect_status 0 pre-commit try-repo "$hooks" shadercheck-run --verbose
-n=$(find cases/materials -name '*.yaml' | wc -l)
+n=$(grep -rl 'materials.frag' cases --include='*.yaml' | wc -l)  # the cases that draw with it, wherever they live
 expect_output "$n passed, 0 failed ($n cases"
 # A real change to the lighting fails the cases that draw with it.
 sed -i 's/max(dot(norm, lightDir), 0.0)/abs(dot(norm, lightDir))/' shaders/materials.frag

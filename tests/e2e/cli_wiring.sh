@@ -71,7 +71,7 @@ grep -q 'ETA' "$TMP/tty" && fail "mutate -q drew a progress bar"
 
 # run --using: only the cases that draw with the changed shader (the pre-commit hook).
 expect_status 0 "$SHADERCHECK" run cases --using shaders/materials.frag
-n=$(find cases/materials -name '*.yaml' | wc -l)
+n=$(grep -rl 'materials.frag' cases --include='*.yaml' | wc -l)  # the cases that draw with it, wherever they live
 expect_output "$n passed, 0 failed ($n cases"
 expect_status 0 "$SHADERCHECK" run cases --using shaders/does-not-draw.frag
 expect_output "no case draws with shaders/does-not-draw.frag: nothing to run"

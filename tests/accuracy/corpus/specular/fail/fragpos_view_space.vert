@@ -1,4 +1,5 @@
 #version 330 core
+// cause: position
 // Vertex shader for the lit examples (21-23): world-space position and normal
 // for per-fragment lighting.
 layout (location = 0) in vec3 aPos;
@@ -13,8 +14,8 @@ uniform mat4 projection;
 
 void main()
 {
-    FragPos = vec3(model * vec4(aPos, 1.0));
+    FragPos = vec3(view * model * vec4(aPos, 1.0));
     // The inverse transpose keeps normals perpendicular under non-uniform scale.
-    Normal = aNormal;
-    gl_Position = projection * view * vec4(FragPos, 1.0);
+    Normal = mat3(transpose(inverse(model))) * aNormal;
+    gl_Position = projection * view * model * vec4(aPos, 1.0);
 }
