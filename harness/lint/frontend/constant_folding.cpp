@@ -270,8 +270,8 @@ std::optional<Constant> builtin(const Expr& e) {
       {"abs", [](double x) { return std::fabs(x); }},
       {"sign", [](double x) { return static_cast<double>((x > 0) - (x < 0)); }}};
   if (a.size() == 1)
-    for (const auto& [name, g] : unary_fns)
-      if (f == name) return each([&](size_t i) { return g(at(a[0], i)); });
+    for (const auto& entry : unary_fns)  // not a structured binding: clang 14 cannot capture one
+      if (f == entry.first) return each([&, g = entry.second](size_t i) { return g(at(a[0], i)); });
   if (f == "atan" && a.size() == 1) return each([&](size_t i) { return std::atan(at(a[0], i)); });
   if (f == "atan" && a.size() == 2) return each([&](size_t i) { return std::atan2(at(a[0], i), at(a[1], i)); });
   if (f == "pow" && a.size() == 2) return each([&](size_t i) { return std::pow(at(a[0], i), at(a[1], i)); });
