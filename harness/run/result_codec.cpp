@@ -68,7 +68,17 @@ std::string encode_result(const CaseResult& r) {
     w.str(d.rule);
     w.str(d.message);
   }
-  w.pod(r.metrics);  // plain numbers
+  // Field by field: a struct copied whole carries its padding, whose bytes are
+  // unspecified, so the same result would not always encode the same way.
+  const CaseMetrics& m = r.metrics;
+  w.pod<uint8_t>(m.present ? 1 : 0);
+  w.pod(m.max_error);
+  for (int v : {m.max_x, m.max_y, m.max_channel}) w.pod<int32_t>(v);
+  for (long v : {m.failing_pixels, m.allowed_failing, m.differing_pixels}) w.pod<int64_t>(v);
+  w.pod(m.rmse);
+  w.pod(m.psnr);
+  w.pod<int64_t>(m.nonfinite_pixels);
+  static_assert(sizeof(CasePhases) == 7 * sizeof(double), "CasePhases is plain doubles: no padding");
   w.pod(r.phases);
   w.pod(r.time_ms);
   w.pod<uint64_t>(r.written.size());
@@ -104,10 +114,24 @@ bool decode_result(const std::string& bytes, CaseResult& out, std::string& error
     d.severity = static_cast<Severity>(severity);
     r.diagnostics.push_back(std::move(d));
   }
-  if (!rd.pod(r.metrics) || !rd.pod(r.phases) || !rd.pod(r.time_ms)) return bad("metrics");
-  unsigned char present = 0;  // a bool copied as bytes: keep it 0 or 1
-  std::memcpy(&present, &r.metrics.present, 1);
-  r.metrics.present = present != 0;
+  {
+    CaseMetrics& m = r.metrics;
+    uint8_t present = 0;
+    int32_t xyc[3] = {};
+    int64_t counts[4] = {};
+    if (!rd.pod(present) || present > 1 || !rd.pod(m.max_error) || !rd.pod(xyc) || !rd.pod(counts[0]) ||
+        !rd.pod(counts[1]) || !rd.pod(counts[2]) || !rd.pod(m.rmse) || !rd.pod(m.psnr) || !rd.pod(counts[3]) ||
+        !rd.pod(r.phases) || !rd.pod(r.time_ms))
+      return bad("metrics");
+    m.present = present == 1;
+    m.max_x = xyc[0];
+    m.max_y = xyc[1];
+    m.max_channel = xyc[2];
+    m.failing_pixels = counts[0];
+    m.allowed_failing = counts[1];
+    m.differing_pixels = counts[2];
+    m.nonfinite_pixels = counts[3];
+  }
   if (!rd.pod(n) || n > bytes.size()) return bad("files");
   for (uint64_t i = 0; i < n; ++i) {
     std::string f;

@@ -102,6 +102,9 @@ TEST(ResultCodec, CutOrCorruptMessagesAreRejectedNotTrusted) {
     CaseResult r;
     if (decode_result(b, r, why)) {
       EXPECT_LT(static_cast<size_t>(r.verdict), kVerdictCount);  // decoded: still a valid value
+      // Canonical: what decodes encodes back to the same bytes (found by
+      // fuzz_result_codec when metrics were copied with their padding).
+      EXPECT_EQ(encode_result(r), b);
     }
   }
 }
