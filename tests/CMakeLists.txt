@@ -25,6 +25,9 @@ foreach(t shipped_cases_pass order_independence broken_shaders hang_timeout case
   add_test(NAME e2e.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}.sh)
   set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV};BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300 LABELS e2e)
 endforeach()
+# It measures wall time against a 1 s limit: beside other tests on a small machine
+# the passing cases of its batch could outlast the limit too.
+set_tests_properties(e2e.hang_timeout PROPERTIES RUN_SERIAL TRUE)
 
 # A short libFuzzer run over every parser of untrusted input, under ASan and UBSan
 # (scripts/fuzz builds build-fuzz/ with clang). Inputs that once crashed are seeds
