@@ -12,26 +12,49 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# Every dependency comes from a Debian 12 package (see docs/ and scripts/deps.txt).
+# Every dependency comes from a Debian package (scripts/deps.txt lists them per release;
+# docs/PLATFORMS.md has the versions each release ships). Only config files and pkg-config:
+# nothing is vendored or downloaded.
 find_package(Threads REQUIRED)          # glslang's CMake config needs it first
 find_package(PkgConfig REQUIRED)
 find_package(glslang CONFIG REQUIRED)
-find_package(yaml-cpp CONFIG REQUIRED)  # target: yaml-cpp (no namespace in 0.7)
+find_package(yaml-cpp CONFIG REQUIRED)
+# yaml-cpp::yaml-cpp is the target on 0.8 and later (0.8 has no other; 0.9 keeps a deprecated
+# plain "yaml-cpp"); 0.7 (Debian 12) has only the plain name. Link yaml-cpp::yaml-cpp.
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(OpenImageIO 2.4 CONFIG REQUIRED)
-# OpenImageIO 2.4's exported include dirs name opencv4's folder, which only exists
-# with libopencv-core-dev installed; drop the folders that do not exist.
-get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_inc_ok "")
-foreach(_d IN LISTS _oiio_inc)
-  if(EXISTS "${_d}")
-    list(APPEND _oiio_inc_ok "${_d}")
+# OpenImageIO's version file accepts only its own major version (2.4 would refuse 3.x), so ask
+# for any version and check the floor here: 2.4 (Debian 12), 2.5 (13) and 3.x (sid) all work.
+find_package(OpenImageIO CONFIG REQUIRED)
+if(OpenImageIO_VERSION VERSION_LESS 2.4)
+  message(FATAL_ERROR "shadercheck needs OpenImageIO 2.4 or later; found ${OpenImageIO_VERSION} (${OpenImageIO_DIR})")
+endif()
+# OpenImageIO 2.4 and 2.5 export opencv4's include folder, which only exists with
+# libopencv-core-dev installed (CMake stops at generate time on a missing one): drop the
+# folders that do not exist. OpenImageIO 3 exports none.
+foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(NOT TARGET ${_oiio_target})
+    continue()
   endif()
+  get_target_property(_oiio_inc ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(NOT _oiio_inc)
+    continue()
+  endif()
+  set(_oiio_inc_ok "")
+  foreach(_d IN LISTS _oiio_inc)
+    if(EXISTS "${_d}")
+      list(APPEND _oiio_inc_ok "${_d}")
+    endif()
+  endforeach()
+  set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
 endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
+message(STATUS "shadercheck: glslang ${glslang_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, OpenImageIO ${OpenImageIO_VERSION}, "
+               "GLM ${glm_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
 
 add_subdirectory(harness)
 

@@ -22,7 +22,7 @@ add_library(sc_cases STATIC
   cases/yaml_reader.cpp
   cases/case_loader.cpp)
 # yaml-cpp is public for the loaders that build on cases/yaml_reader.h (assignments).
-target_link_libraries(sc_cases PUBLIC sc_core yaml-cpp)
+target_link_libraries(sc_cases PUBLIC sc_core yaml-cpp::yaml-cpp)
 
 add_subdirectory(lint)
 

@@ -19,7 +19,7 @@ add_library(sc_grade STATIC
   grade_run.cpp)
 target_link_libraries(sc_grade
   PUBLIC sc_run sc_core sc_cases
-  PRIVATE sc_render sc_image sc_binding sc_report yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE sc_render sc_image sc_binding sc_report yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)
 if(TARGET sc_lint)
   target_link_libraries(sc_grade PRIVATE sc_lint)
   target_compile_definitions(sc_grade PRIVATE SC_GRADE_HAVE_LINT)
