@@ -176,7 +176,8 @@ class Reader : public YamlReader {
     for (auto it = n.begin(); it != n.end(); ++it) {
       std::string name = prefix + it->first.Scalar();
       std::string path = key_path + "." + it->first.Scalar();
-      const YAML::Node& v = it->second;
+      // A copy: it->second lives in the iterator's temporary proxy, so a reference would dangle.
+      const YAML::Node v = it->second;
       if (!it->first.IsScalar() || it->first.Scalar().empty()) {
         error(it->first, key_path, "a uniform name must be non-empty text", "case-type");
         continue;
