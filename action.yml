@@ -54,7 +54,7 @@ runs:
           # The build's packages: scripts/deps.txt up to its test-tools part (no browser,
           # no pre-commit on the runner), then a build without the test suite.
           src=$GITHUB_ACTION_PATH
-          mapfile -t pkgs < <(sed -n '/^# Packaging and wiring/q; /^[^#]/p' "$src/scripts/deps.txt")
+          mapfile -t pkgs < <(bash "$src/scripts/setup.sh" --packages build)
           sudo apt-get update -q
           sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${pkgs[@]}" help2man
           build=$RUNNER_TEMP/shadercheck-build

@@ -28,7 +28,9 @@ set -euo pipefail
 cd /autograder/source
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
-grep -v -e '^#' -e '^$' scripts/deps.txt | grep -v -e '^libgtest-dev$' | xargs apt-get install -y -q --no-install-recommends
+# The build's packages for this release (scripts/setup.sh picks the set from /etc/os-release).
+mapfile -t pkgs < <(bash scripts/setup.sh --packages build | grep -v -x libgtest-dev)
+apt-get install -y -q --no-install-recommends "${pkgs[@]}"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -Wno-dev
 cmake --build build -j"$(nproc)"
 build/shadercheck-engine grade --help >/dev/null
@@ -70,9 +72,11 @@ with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         info.external_attr = 0o755 << 16
         info.compress_type = zipfile.ZIP_DEFLATED
         z.writestr(info, open(os.path.join(tmp, f), "rb").read())
-    for f in ("CMakeLists.txt", "scripts/deps.txt", assignment):
+    # What the top-level CMakeLists.txt reads (cmake/install.cmake installs the
+    # editors' files, README and docs/), and the package set chooser.
+    for f in ("CMakeLists.txt", "README.md", "scripts/deps.txt", "scripts/setup.sh", "scripts/gen_manpage.sh", assignment):
         z.write(f, f)
-    for d in ("harness", "cases", "shaders", "golden"):
+    for d in ("harness", "cmake", "editors", "docs", "cases", "shaders", "golden"):
         add_tree(z, d)
     z.write("golden/.shadercheck-digests", "golden/.shadercheck-digests")
 print(out)

@@ -49,5 +49,5 @@ add_library(sc_lint STATIC
 # glslang is private: only compiler.cpp includes it (its public headers), no header of ours does.
 target_link_libraries(sc_lint
   PUBLIC sc_core sc_cases sc_binding
-  PRIVATE glslang::glslang glslang::glslang-default-resource-limits yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE glslang::glslang glslang::glslang-default-resource-limits yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS})

@@ -59,6 +59,11 @@ for f in setup.sh run_autograder CMakeLists.txt scripts/deps.txt assignments/lab
          cases/specular/specular-highlight.yaml shaders/specular.frag golden/specular-highlight.png; do
   [ -s "$TMP/pkg/$f" ] || fail "the package lacks $f"
 done
+# The package's sources configure on their own (what setup.sh runs first on Gradescope).
+cmake -S "$TMP/pkg" -B "$TMP/pkg-build" -G Ninja -DBUILD_TESTING=OFF -Wno-dev >"$TMP/pkg-configure.log" 2>&1 ||
+  { tail -n 20 "$TMP/pkg-configure.log"; fail "the autograder package's sources do not configure"; }
+(cd "$TMP/pkg" && bash scripts/setup.sh --packages build) | grep -qx glslang-dev ||
+  fail "the package's setup.sh would not name the build's packages"
 python3 -c "import zipfile,sys; z=zipfile.ZipFile(sys.argv[1]); assert (z.getinfo('run_autograder').external_attr >> 16) & 0o111" \
   "$TMP/autograder.zip" || fail "run_autograder is not executable in the package"
 SHADERCHECK_BIN="$SHADERCHECK" SHADERCHECK_GRADESCOPE_SUBMISSION="$TMP/lab/class/01-correct" \
