@@ -20,7 +20,43 @@ find_package(yaml-cpp CONFIG REQUIRED)  # target: yaml-cpp (no namespace in 0.7)
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# GL: headers only. The renderer loads libOSMesa.so.8 / libEGL.so.1 with dlopen and
+# every GL entry point through the context's GetProcAddress (harness/render/gl_context.h),
+# so no executable links a GL library and one binary runs where only one of them exists
+# (Debian sid has no OSMesa). A backend is compiled when its headers are found;
+# SHADERCHECK_OSMESA=OFF / SHADERCHECK_EGL=OFF leave one out (to try an EGL-only build).
+option(SHADERCHECK_OSMESA "Build the OSMesa backend if libosmesa6-dev is installed" ON)
+option(SHADERCHECK_EGL "Build the EGL backend if libegl-dev is installed" ON)
+pkg_check_modules(GL_HEADERS QUIET gl)    # GL/glcorearb.h: libgl-dev
+find_path(SC_GLCOREARB_DIR GL/glcorearb.h HINTS ${GL_HEADERS_INCLUDE_DIRS})
+if(NOT SC_GLCOREARB_DIR)
+  message(FATAL_ERROR "GL/glcorearb.h not found: install libgl-dev (and mesa-common-dev)")
+endif()
+if(SHADERCHECK_OSMESA)
+  pkg_check_modules(OSMESA QUIET osmesa)  # GL/osmesa.h: libosmesa6-dev (Mesa < 25.1 only)
+endif()
+if(SHADERCHECK_EGL)
+  pkg_check_modules(EGL QUIET egl)        # EGL/egl.h, EGL/eglext.h: libegl-dev
+endif()
+if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+  message(FATAL_ERROR "No GL context backend: install libegl-dev (and libegl1 libegl-mesa0 to run), "
+                      "or libosmesa6-dev where Debian still has it (Debian 12, 13)")
+endif()
+message(STATUS "GL backends: OSMesa ${OSMESA_FOUND}, EGL ${EGL_FOUND} (both loaded at run time)")
+# Include paths and flags of the pkg-config modules, never their -lGL/-lEGL/-lOSMesa.
+function(sc_header_target name prefix)
+  add_library(${name} INTERFACE)
+  target_include_directories(${name} INTERFACE ${${prefix}_INCLUDE_DIRS})
+  target_compile_options(${name} INTERFACE ${${prefix}_CFLAGS_OTHER})
+endfunction()
+sc_header_target(sc_gl_headers GL_HEADERS)
+target_include_directories(sc_gl_headers INTERFACE ${SC_GLCOREARB_DIR})
+if(OSMESA_FOUND)
+  sc_header_target(sc_osmesa_headers OSMESA)
+endif()
+if(EGL_FOUND)
+  sc_header_target(sc_egl_headers EGL)
+endif()
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 # OpenImageIO 2.4's exported include dirs name opencv4's folder, which only exists
 # with libopencv-core-dev installed; drop the folders that do not exist.

@@ -2,7 +2,8 @@
 #   sc_core   diagnostics, exit statuses, tolerance data, plain images (no deps)
 #   sc_cases  YAML case files -> CaseSpec (the only user of yaml-cpp)
 #   sc_lint   glslang-based linter (the only user of glslang)
-#   sc_render Renderer interface, uniform binding, OSMesa (the only user of GL)
+#   sc_glcontext GL contexts: OSMesa and EGL, loaded with dlopen (no GL library linked)
+#   sc_render Renderer interface and the GL renderer over a context (the only user of GL calls)
 #   sc_image  PNG/EXR I/O and comparison (the only user of OpenImageIO)
 #   sc_run    running cases: the case runner and the forked worker pool
 #   sc_report console, JSON and JUnit reports
@@ -27,7 +28,28 @@ add_library(sc_cases STATIC
 # yaml-cpp is public for the loaders that build on cases/yaml_reader.h (assignments).
 target_link_libraries(sc_cases PUBLIC sc_core yaml-cpp)
 
+# The GL context backends, loaded at run time (render/gl_context.h). Apart from
+# sc_render so that `lint --mesa` compiles through the same contexts without
+# linking the renderer; neither links a GL library.
+add_library(sc_glcontext STATIC
+  render/gl_library.cpp
+  render/gl_context.cpp
+  render/renderer_spec.cpp)
+target_link_libraries(sc_glcontext PUBLIC sc_core PRIVATE sc_gl_headers ${CMAKE_DL_LIBS})
+if(OSMESA_FOUND)
+  target_sources(sc_glcontext PRIVATE render/osmesa_context.cpp)
+  target_link_libraries(sc_glcontext PRIVATE sc_osmesa_headers)
+  target_compile_definitions(sc_glcontext PRIVATE SC_HAVE_OSMESA)
+endif()
+if(EGL_FOUND)
+  target_sources(sc_glcontext PRIVATE render/egl_context.cpp)
+  target_link_libraries(sc_glcontext PRIVATE sc_egl_headers)
+  target_compile_definitions(sc_glcontext PRIVATE SC_HAVE_EGL)
+endif()
+
 add_subdirectory(lint)
+# lint --mesa opens its context through sc_glcontext (lint/mesa_check.cpp).
+target_link_libraries(sc_lint PRIVATE sc_glcontext)
 
 # Matching case values to a program's uniforms needs no GL: kept apart so the
 # linter (--cases) can check bindings without linking a renderer.
@@ -39,10 +61,11 @@ target_link_libraries(sc_binding PUBLIC sc_core sc_cases)
 add_library(sc_render STATIC
   render/scene.cpp
   render/cube_mesh.cpp
-  render/osmesa_renderer.cpp
+  render/gl_functions.cpp
+  render/gl_renderer.cpp
   render/make_renderer.cpp)
-target_link_libraries(sc_render PUBLIC sc_core sc_cases sc_binding PRIVATE glm::glm PkgConfig::OSMESA)
-target_compile_definitions(sc_render PRIVATE GL_GLEXT_PROTOTYPES)
+# GL headers for types and constants only: every call goes through GlFunctions.
+target_link_libraries(sc_render PUBLIC sc_core sc_cases sc_binding sc_glcontext PRIVATE glm::glm sc_gl_headers)
 
 add_library(sc_image STATIC
   image/image_io.cpp

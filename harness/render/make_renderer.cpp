@@ -1,58 +1,22 @@
 // One place that turns a RendererConfig into a Renderer (run, grade, accuracy).
+// The spec text (--renderer) is parsed in renderer_spec.cpp; the backend choice
+// is open_gl_context's (gl_context.cpp).
 #include <cstdlib>
 #include <string>
 
-#include "render/osmesa_renderer.h"
+#include "render/gl_context.h"
+#include "render/gl_renderer.h"
 #include "render/renderer.h"
 
 namespace sc {
-
-bool parse_renderer_spec(const std::string& text, RendererConfig& out, std::string& error) {
-  RendererConfig c = out;
-  c.device = -1;
-  if (text == "auto") {
-    c.backend = RendererConfig::Backend::automatic;
-  } else if (text == "osmesa") {
-    c.backend = RendererConfig::Backend::osmesa;
-  } else if (text == "egl") {
-    c.backend = RendererConfig::Backend::egl;
-  } else if (text.rfind("egl:", 0) == 0) {
-    std::string rest = text.substr(4);
-    if (rest.rfind("device", 0) == 0) rest = rest.substr(6);
-    while (!rest.empty() && rest.front() == ' ') rest.erase(rest.begin());
-    if (rest.empty() || rest.size() > 4 || rest.find_first_not_of("0123456789") != std::string::npos) {
-      error = "'" + text + "': expected egl:device N with N a device index";
-      return false;
-    }
-    c.backend = RendererConfig::Backend::egl;
-    c.device = std::stoi(rest);
-  } else {
-    error = "'" + text + "': expected auto, osmesa, egl or egl:device N";
-    return false;
-  }
-  out = c;
-  return true;
-}
-
-std::string renderer_spec(const RendererConfig& c) {
-  switch (c.backend) {
-    case RendererConfig::Backend::automatic: return "auto";
-    case RendererConfig::Backend::osmesa: return "osmesa";
-    case RendererConfig::Backend::egl:
-      return c.device >= 0 ? "egl:device " + std::to_string(c.device) : "egl";
-  }
-  return "auto";
-}
 
 std::unique_ptr<Renderer> make_renderer(const RendererConfig& config, std::string& error) {
   // Mesa reads these when the context is created; this runs in the process that draws.
   if (!config.driver.empty()) ::setenv("GALLIUM_DRIVER", config.driver.c_str(), 1);
   if (config.threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(config.threads).c_str(), 1);
-  if (config.backend == RendererConfig::Backend::egl) {
-    error = "this build has no EGL renderer";
-    return nullptr;
-  }
-  return make_osmesa_renderer(error);
+  std::unique_ptr<GlContext> context = open_gl_context(config, error);
+  if (!context) return nullptr;
+  return make_gl_renderer(std::move(context), error);
 }
 
 }  // namespace sc

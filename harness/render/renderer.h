@@ -1,5 +1,6 @@
 // The renderer interface: everything the runner needs from a GL implementation.
-// Backends: OSMesa (render/osmesa_renderer.h); tests use a fake. Callers build one
+// One implementation (render/gl_renderer.cpp) over two GL context backends,
+// OSMesa and EGL (render/gl_context.h); tests use a fake. Callers build one
 // through make_renderer(RendererConfig) below, never a backend directly.
 //
 // Lifecycle: construct in the process that will draw (a forked worker, never the
@@ -70,9 +71,11 @@ class Renderer {
   // program without recompiling (and without a new JIT in llvmpipe).
   virtual ProgramBuild build(const ShaderSource& vertex, const ShaderSource& fragment) = 0;
   virtual RenderOutput render(const FrameSpec& frame) = 0;
-  // GL_RENDERER and GL_VERSION: the fingerprint of what drew the image.
+  // GL_RENDERER and GL_VERSION: the fingerprint of what drew the image. The
+  // same through OSMesa and EGL on one Mesa (they draw the same bits, docs/stability.md),
+  // so alternate goldens keyed by renderer text apply to both.
   virtual std::string describe() const = 0;
-  // Backend, GL version and extensions, for a case's `requires:`.
+  // Backend ("osmesa", "egl"), GL version and extensions, for a case's `requires:`.
   virtual RendererFacts facts() const = 0;
 };
 
@@ -83,7 +86,9 @@ class Renderer {
 // context is created) in the one process that draws.
 struct RendererConfig {
   enum class Backend { automatic, osmesa, egl };
-  Backend backend = Backend::automatic;  // automatic: OSMesa if built in, else EGL
+  // automatic: $SHADERCHECK_RENDERER if set (a spec as below), else OSMesa if
+  // libOSMesa loads, else EGL (gl_context.h: open_gl_context).
+  Backend backend = Backend::automatic;
   int device = -1;        // egl: index of an EGL device (EGL_EXT_platform_device); -1 = surfaceless
   std::string driver;     // Gallium driver ("llvmpipe", "softpipe"); "" = Mesa's choice (or $GALLIUM_DRIVER)
   int threads = -1;       // llvmpipe rasteriser threads; -1 = Mesa's choice (or $LP_NUM_THREADS)

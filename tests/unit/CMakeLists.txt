@@ -27,3 +27,15 @@ target_link_libraries(unit_mesa_log_test PRIVATE sc_render sc_core GTest::gtest_
 
 sc_unit_test(unit_verdict_codec_test verdict_codec_test.cpp)
 target_link_libraries(unit_verdict_codec_test PRIVATE sc_run sc_core GTest::gtest_main)
+
+# Render layer: --renderer specs and backend choice (no GL), then each backend
+# through the real libraries (skipped where a library is not installed).
+sc_unit_test(unit_render_config_test render_config_test.cpp)
+target_link_libraries(unit_render_config_test PRIVATE sc_glcontext sc_core GTest::gtest_main)
+
+sc_unit_test(unit_render_backend_test render_backend_test.cpp)
+target_link_libraries(unit_render_backend_test PRIVATE sc_run sc_render sc_glcontext sc_cases sc_core GTest::gtest_main)
+
+# What the e2e renderer tests ask about this machine's backends and EGL devices.
+add_executable(render_probe render_probe.cpp)
+target_link_libraries(render_probe PRIVATE sc_render sc_glcontext sc_binding sc_cases sc_core)

@@ -1,18 +1,19 @@
-// The OSMesa implementation of Renderer: a GL 3.3 core context drawing into an
-// RGBA32F + DEPTH24 framebuffer object. The only file that includes GL.
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <GL/osmesa.h>
+// The Renderer on any GL 3.3 core context (OSMesa or EGL, gl_context.h): the
+// cube in a VAO, programs compiled once per pair of sources, uniforms, draws into
+// an RGBA32F + DEPTH24 framebuffer object and a float readback. Every GL call
+// goes through the GlFunctions table (gl_functions.h) loaded from the context.
+#include "render/gl_renderer.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <vector>
 
 #include "core/mesa_log.h"
 #include "render/cube_mesh.h"
-#include "render/renderer.h"
+#include "render/gl_functions.h"
 
 namespace sc {
 namespace {
@@ -55,20 +56,20 @@ const char* gl_type_name(GLenum t) {
   }
 }
 
-std::string shader_log(GLuint shader) {
+std::string shader_log(const GlFunctions& gl, GLuint shader) {
   GLint len = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+  gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
   std::string log(len > 0 ? len : 0, '\0');
-  if (len > 0) glGetShaderInfoLog(shader, len, nullptr, log.data());
+  if (len > 0) gl.GetShaderInfoLog(shader, len, nullptr, log.data());
   while (!log.empty() && log.back() == '\0') log.pop_back();
   return log;
 }
 
-std::string program_log(GLuint program) {
+std::string program_log(const GlFunctions& gl, GLuint program) {
   GLint len = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
+  gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
   std::string log(len > 0 ? len : 0, '\0');
-  if (len > 0) glGetProgramInfoLog(program, len, nullptr, log.data());
+  if (len > 0) gl.GetProgramInfoLog(program, len, nullptr, log.data());
   while (!log.empty() && log.back() == '\0') log.pop_back();
   return log;
 }
@@ -78,58 +79,50 @@ struct Program {
   std::map<std::string, GLint> locations;
 };
 
-class OsmesaRenderer final : public Renderer {
+class GlRenderer final : public Renderer {
  public:
-  bool init(std::string& error) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!ctx_) {
-      error = "OSMesa could not create a GL 3.3 core context";
-      return false;
-    }
-    // OSMesa needs a buffer to make the context current; all drawing goes to an FBO.
-    dummy_.assign(16 * 16 * 4, 0);
-    if (!OSMesaMakeCurrent(ctx_, dummy_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
-      error = "OSMesaMakeCurrent failed";
-      return false;
-    }
-    glGenVertexArrays(1, &vao_);
-    glBindVertexArray(vao_);
-    glGenBuffers(1, &vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    const auto& v = cube_vertices();
-    glBufferData(GL_ARRAY_BUFFER, sizeof(float) * v.size(), v.data(), GL_STATIC_DRAW);
-    const GLsizei stride = kCubeFloatsPerVertex * sizeof(float);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(1);
-    // Read back what the shader wrote, NaN and values outside [0,1] included.
-    glClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
-    description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + "; " +
-                   reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    facts_.backend = "osmesa";
-    facts_.fingerprint = description_;
-    glGetIntegerv(GL_MAJOR_VERSION, &facts_.gl_major);
-    glGetIntegerv(GL_MINOR_VERSION, &facts_.gl_minor);
-    GLint n = 0;
-    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
-    for (GLint i = 0; i < n; ++i)
-      facts_.extensions.emplace_back(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i)));
-    return glGetError() == GL_NO_ERROR || (error = "GL error during set-up", false);
-  }
+  explicit GlRenderer(std::unique_ptr<GlContext> ctx) : ctx_(std::move(ctx)) {}
 
-  ~OsmesaRenderer() override {
-    if (ctx_) OSMesaDestroyContext(ctx_);
+  bool init(std::string& error) {
+    if (!ctx_->make_current(error) || !load_gl_functions(*ctx_, gl_, error)) return false;
+    gl_.GenVertexArrays(1, &vao_);
+    gl_.BindVertexArray(vao_);
+    gl_.GenBuffers(1, &vbo_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+    const auto& v = cube_vertices();
+    gl_.BufferData(GL_ARRAY_BUFFER, sizeof(float) * v.size(), v.data(), GL_STATIC_DRAW);
+    const GLsizei stride = kCubeFloatsPerVertex * sizeof(float);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+    gl_.EnableVertexAttribArray(1);
+    // Read back what the shader wrote, NaN and values outside [0,1] included.
+    gl_.ClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
+    description_ = std::string(reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER))) + "; " +
+                   reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
+    facts_.backend = ctx_->backend();
+    facts_.fingerprint = description_;
+    gl_.GetIntegerv(GL_MAJOR_VERSION, &facts_.gl_major);
+    gl_.GetIntegerv(GL_MINOR_VERSION, &facts_.gl_minor);
+    GLint n = 0;
+    gl_.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i)
+      facts_.extensions.emplace_back(reinterpret_cast<const char*>(gl_.GetStringi(GL_EXTENSIONS, i)));
+    return gl_.GetError() == GL_NO_ERROR || (error = "GL error during set-up", false);
   }
 
   ProgramBuild build(const ShaderSource& vs, const ShaderSource& fs) override {
     std::string key = vs.text + '\0' + fs.text;
     auto hit = builds_.find(key);
     if (hit != builds_.end()) return hit->second;
-    ProgramBuild out = compile_and_link(vs, fs);
+    ProgramBuild out;
+    std::string error;
+    if (!ctx_->make_current(error)) {
+      out.status = ProgramBuild::Status::compile_error;
+      out.diagnostics.push_back(make_error(fs.path, 0, 0, "compile", "no GL context: " + error));
+      return out;  // not cached: a later call may find the context again
+    }
+    out = compile_and_link(vs, fs);
     builds_.emplace(std::move(key), out);
     return out;
   }
@@ -137,28 +130,29 @@ class OsmesaRenderer final : public Renderer {
   RenderOutput render(const FrameSpec& frame) override {
     RenderOutput out;
     auto t0 = std::chrono::steady_clock::now();
+    if (!ctx_->make_current(out.error)) return out;
     if (!bind_target(frame.width, frame.height, out.error)) return out;
-    glViewport(0, 0, frame.width, frame.height);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glClearColor(frame.clear[0], frame.clear[1], frame.clear[2], frame.clear[3]);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glBindVertexArray(vao_);
+    gl_.Viewport(0, 0, frame.width, frame.height);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.ClearColor(frame.clear[0], frame.clear[1], frame.clear[2], frame.clear[3]);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl_.BindVertexArray(vao_);
     for (const Draw& d : frame.draws) {
       if (d.program < 0 || d.program >= static_cast<int>(programs_.size())) {
         out.error = "internal: draw names an unknown program";
         return out;
       }
       const Program& p = programs_[d.program];
-      glUseProgram(p.id);
+      gl_.UseProgram(p.id);
       for (const UniformSetting& s : d.uniforms) apply(p, s);
-      glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+      gl_.DrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
     }
-    glFinish();
+    gl_.Finish();
     out.draw_ms = ms_since(t0);
-    GLenum err = glGetError();
+    GLenum err = gl_.GetError();
     if (err != GL_NO_ERROR) {
       out.error = "GL error 0x" + hex(err) + " while drawing";
       return out;
@@ -168,8 +162,8 @@ class OsmesaRenderer final : public Renderer {
     out.image.height = frame.height;
     out.image.channels = 4;
     out.image.pixels.resize(static_cast<size_t>(frame.width) * frame.height * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, out.image.pixels.data());
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, out.image.pixels.data());
     // GL's first row is the bottom one; images are stored top row first. Flipped in
     // place: a second 1 MB buffer per case costs more than the read itself.
     const size_t stride = static_cast<size_t>(frame.width) * 4;
@@ -193,28 +187,28 @@ class OsmesaRenderer final : public Renderer {
 
   bool bind_target(int w, int h, std::string& error) {
     if (fbo_ && w == fbo_w_ && h == fbo_h_) {
-      glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
       return true;
     }
     if (fbo_) {
-      glDeleteFramebuffers(1, &fbo_);
-      glDeleteRenderbuffers(1, &color_);
-      glDeleteRenderbuffers(1, &depth_);
+      gl_.DeleteFramebuffers(1, &fbo_);
+      gl_.DeleteRenderbuffers(1, &color_);
+      gl_.DeleteRenderbuffers(1, &depth_);
     }
-    glGenFramebuffers(1, &fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glGenRenderbuffers(1, &color_);
-    glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    glGenRenderbuffers(1, &depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl_.GenFramebuffers(1, &fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl_.GenRenderbuffers(1, &color_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, color_);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, w, h);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    gl_.GenRenderbuffers(1, &depth_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, depth_);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       error = "framebuffer " + std::to_string(w) + "x" + std::to_string(h) + " is incomplete (0x" + hex(status) + ")";
-      glDeleteFramebuffers(1, &fbo_);
+      gl_.DeleteFramebuffers(1, &fbo_);
       fbo_ = 0;
       return false;
     }
@@ -224,19 +218,19 @@ class OsmesaRenderer final : public Renderer {
   }
 
   GLuint compile(GLenum stage, const ShaderSource& src, ProgramBuild& out) {
-    GLuint sh = glCreateShader(stage);
+    GLuint sh = gl_.CreateShader(stage);
     const char* text = src.text.c_str();
     GLint len = static_cast<GLint>(src.text.size());
-    glShaderSource(sh, 1, &text, &len);
-    glCompileShader(sh);
+    gl_.ShaderSource(sh, 1, &text, &len);
+    gl_.CompileShader(sh);
     GLint ok = 0;
-    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-    Diagnostics ds = parse_mesa_compile_log(shader_log(sh), src.path, src.text);
+    gl_.GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    Diagnostics ds = parse_mesa_compile_log(shader_log(gl_, sh), src.path, src.text);
     out.diagnostics.insert(out.diagnostics.end(), ds.begin(), ds.end());
     if (!ok) {
       if (!has_errors(ds))
         out.diagnostics.push_back(make_error(src.path, 0, 0, "compile", "the shader does not compile"));
-      glDeleteShader(sh);
+      gl_.DeleteShader(sh);
       return 0;
     }
     return sh;
@@ -247,28 +241,28 @@ class OsmesaRenderer final : public Renderer {
     GLuint v = compile(GL_VERTEX_SHADER, vs, out);
     GLuint f = compile(GL_FRAGMENT_SHADER, fs, out);
     if (!v || !f) {
-      if (v) glDeleteShader(v);
-      if (f) glDeleteShader(f);
+      if (v) gl_.DeleteShader(v);
+      if (f) gl_.DeleteShader(f);
       out.status = ProgramBuild::Status::compile_error;
       return out;
     }
-    GLuint prog = glCreateProgram();
-    glAttachShader(prog, v);
-    glAttachShader(prog, f);
+    GLuint prog = gl_.CreateProgram();
+    gl_.AttachShader(prog, v);
+    gl_.AttachShader(prog, f);
     // The lab's layout; layout(location = N) in the shader takes precedence.
-    glBindAttribLocation(prog, 0, "aPos");
-    glBindAttribLocation(prog, 1, "aNormal");
-    glLinkProgram(prog);
-    glDeleteShader(v);
-    glDeleteShader(f);
+    gl_.BindAttribLocation(prog, 0, "aPos");
+    gl_.BindAttribLocation(prog, 1, "aNormal");
+    gl_.LinkProgram(prog);
+    gl_.DeleteShader(v);
+    gl_.DeleteShader(f);
     GLint ok = 0;
-    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-    Diagnostics ds = parse_mesa_link_log(program_log(prog), vs.path, vs.text, fs.path, fs.text);
+    gl_.GetProgramiv(prog, GL_LINK_STATUS, &ok);
+    Diagnostics ds = parse_mesa_link_log(program_log(gl_, prog), vs.path, vs.text, fs.path, fs.text);
     out.diagnostics.insert(out.diagnostics.end(), ds.begin(), ds.end());
     if (!ok) {
       if (!has_errors(ds))
         out.diagnostics.push_back(make_error(fs.path, 0, 0, "link", "the shaders do not link"));
-      glDeleteProgram(prog);
+      gl_.DeleteProgram(prog);
       out.status = ProgramBuild::Status::link_error;
       return out;
     }
@@ -281,15 +275,15 @@ class OsmesaRenderer final : public Renderer {
     Program p;
     p.id = prog;
     GLint count = 0;
-    glGetProgramiv(prog, GL_ACTIVE_UNIFORMS, &count);
+    gl_.GetProgramiv(prog, GL_ACTIVE_UNIFORMS, &count);
     for (GLint i = 0; i < count; ++i) {
       char name[512];
       GLsizei len = 0;
       GLint size = 0;
       GLenum type = 0;
-      glGetActiveUniform(prog, i, sizeof(name), &len, &size, &type, name);
+      gl_.GetActiveUniform(prog, i, sizeof(name), &len, &size, &type, name);
       std::string n(name, len);
-      GLint loc = glGetUniformLocation(prog, n.c_str());
+      GLint loc = gl_.GetUniformLocation(prog, n.c_str());
       if (loc < 0 || n.compare(0, 3, "gl_") == 0) continue;  // block members, built-ins
       p.locations[n] = loc;
       out.uniforms.push_back(ActiveUniform{n, glsl_type_from_name(gl_type_name(type)), size});
@@ -308,32 +302,32 @@ class OsmesaRenderer final : public Renderer {
       case GlslBase::float_: {
         std::vector<float> f(s.values.begin(), s.values.end());
         if (s.type.is_matrix()) {
-          if (s.type.columns == 2) glUniformMatrix2fv(loc, n, GL_FALSE, f.data());
-          if (s.type.columns == 3) glUniformMatrix3fv(loc, n, GL_FALSE, f.data());
-          if (s.type.columns == 4) glUniformMatrix4fv(loc, n, GL_FALSE, f.data());
+          if (s.type.columns == 2) gl_.UniformMatrix2fv(loc, n, GL_FALSE, f.data());
+          if (s.type.columns == 3) gl_.UniformMatrix3fv(loc, n, GL_FALSE, f.data());
+          if (s.type.columns == 4) gl_.UniformMatrix4fv(loc, n, GL_FALSE, f.data());
         } else {
-          if (s.type.components == 1) glUniform1fv(loc, n, f.data());
-          if (s.type.components == 2) glUniform2fv(loc, n, f.data());
-          if (s.type.components == 3) glUniform3fv(loc, n, f.data());
-          if (s.type.components == 4) glUniform4fv(loc, n, f.data());
+          if (s.type.components == 1) gl_.Uniform1fv(loc, n, f.data());
+          if (s.type.components == 2) gl_.Uniform2fv(loc, n, f.data());
+          if (s.type.components == 3) gl_.Uniform3fv(loc, n, f.data());
+          if (s.type.components == 4) gl_.Uniform4fv(loc, n, f.data());
         }
         break;
       }
       case GlslBase::int_:
       case GlslBase::bool_: {
         std::vector<GLint> iv(s.values.begin(), s.values.end());
-        if (s.type.components == 1) glUniform1iv(loc, n, iv.data());
-        if (s.type.components == 2) glUniform2iv(loc, n, iv.data());
-        if (s.type.components == 3) glUniform3iv(loc, n, iv.data());
-        if (s.type.components == 4) glUniform4iv(loc, n, iv.data());
+        if (s.type.components == 1) gl_.Uniform1iv(loc, n, iv.data());
+        if (s.type.components == 2) gl_.Uniform2iv(loc, n, iv.data());
+        if (s.type.components == 3) gl_.Uniform3iv(loc, n, iv.data());
+        if (s.type.components == 4) gl_.Uniform4iv(loc, n, iv.data());
         break;
       }
       case GlslBase::uint_: {
         std::vector<GLuint> uv(s.values.begin(), s.values.end());
-        if (s.type.components == 1) glUniform1uiv(loc, n, uv.data());
-        if (s.type.components == 2) glUniform2uiv(loc, n, uv.data());
-        if (s.type.components == 3) glUniform3uiv(loc, n, uv.data());
-        if (s.type.components == 4) glUniform4uiv(loc, n, uv.data());
+        if (s.type.components == 1) gl_.Uniform1uiv(loc, n, uv.data());
+        if (s.type.components == 2) gl_.Uniform2uiv(loc, n, uv.data());
+        if (s.type.components == 3) gl_.Uniform3uiv(loc, n, uv.data());
+        if (s.type.components == 4) gl_.Uniform4uiv(loc, n, uv.data());
         break;
       }
       case GlslBase::other:
@@ -341,8 +335,8 @@ class OsmesaRenderer final : public Renderer {
     }
   }
 
-  OSMesaContext ctx_ = nullptr;
-  std::vector<unsigned char> dummy_;
+  std::unique_ptr<GlContext> ctx_;
+  GlFunctions gl_;
   GLuint vao_ = 0, vbo_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
   int fbo_w_ = 0, fbo_h_ = 0;
   std::map<std::string, ProgramBuild> builds_;
@@ -353,8 +347,8 @@ class OsmesaRenderer final : public Renderer {
 
 }  // namespace
 
-std::unique_ptr<Renderer> make_osmesa_renderer(std::string& error) {
-  auto r = std::make_unique<OsmesaRenderer>();
+std::unique_ptr<Renderer> make_gl_renderer(std::unique_ptr<GlContext> context, std::string& error) {
+  auto r = std::make_unique<GlRenderer>(std::move(context));
   if (!r->init(error)) return nullptr;
   return r;
 }

@@ -1,0 +1,213 @@
+// Each GL backend through the real libraries: the context it makes, the float
+// target, recycling, errors, and that OSMesa and EGL draw the same bits. A
+// backend whose library is not installed is skipped with the loader's reason.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cases/case_loader.h"
+#include "render/gl_context.h"
+#include "render/gl_library.h"
+#include "render/renderer.h"
+#include "run/case_result.h"
+#include "run/draw_case.h"
+#include "test_util.h"
+
+namespace fs = std::filesystem;
+using namespace sc;
+using Backend = RendererConfig::Backend;
+
+namespace {
+
+RendererConfig config_of(const std::string& name) {
+  RendererConfig c;
+  std::string error;
+  if (!parse_renderer_spec(name, c, error)) ADD_FAILURE() << error;
+  return c;
+}
+
+// A renderer of backend `name`, or null with `skip` set when the backend is not
+// there on this machine (not built, or its library not installed). Any other
+// failure is a test failure: the library is there but does not work.
+std::unique_ptr<Renderer> make(const std::string& name, std::string& skip) {
+  RendererConfig c = config_of(name);
+  if ((c.backend == Backend::osmesa && !built_with_osmesa()) || (c.backend == Backend::egl && !built_with_egl())) {
+    skip = "this build has no " + name + " backend";
+    return nullptr;
+  }
+  std::string error;
+  std::unique_ptr<Renderer> r = make_renderer(c, error);
+  if (!r && error.find("cannot load") != std::string::npos) skip = error;
+  else if (!r) ADD_FAILURE() << name << ": " << error;
+  return r;
+}
+
+const char* kVertex =
+    "#version 330 core\n"
+    "layout(location = 0) in vec3 aPos;\n"
+    "void main() { gl_Position = vec4(aPos.xy, 0.0, 1.0); }\n";
+
+// Values a clamped or 8-bit target could not hold.
+const char* kFragment =
+    "#version 330 core\n"
+    "out vec4 FragColor;\n"
+    "void main() { FragColor = vec4(2.5, -1.0, 0.125, 1.0); }\n";
+
+Image draw_flat(Renderer& r, int size = 32) {
+  ProgramBuild b = r.build({"t.vert", kVertex}, {"t.frag", kFragment});
+  EXPECT_EQ(b.status, ProgramBuild::Status::ok) << sc_test::dump(b.diagnostics);
+  FrameSpec f;
+  f.width = f.height = size;
+  f.clear = {0.25f, 0.5f, 0.75f, 1.0f};
+  f.draws.push_back(Draw{b.id, {}});
+  RenderOutput out = r.render(f);
+  EXPECT_TRUE(out.ok) << out.error;
+  return out.image;
+}
+
+bool same_bits(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels &&
+         a.pixels.size() == b.pixels.size() &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+}
+
+class Backends : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    r_ = make(GetParam(), skip_);
+    if (!r_ && !skip_.empty()) GTEST_SKIP() << skip_;
+    ASSERT_TRUE(r_);
+  }
+  std::unique_ptr<Renderer> r_;
+  std::string skip_;
+};
+
+}  // namespace
+
+TEST_P(Backends, ReportsItsBackendAndACoreContext) {
+  RendererFacts f = r_->facts();
+  EXPECT_EQ(f.backend, GetParam());
+  EXPECT_GE(f.gl_major * 10 + f.gl_minor, 33);
+  EXPECT_EQ(f.fingerprint, r_->describe());
+  EXPECT_NE(f.fingerprint.find("; "), std::string::npos) << f.fingerprint;
+  EXPECT_FALSE(f.extensions.empty());
+}
+
+TEST_P(Backends, FloatTargetKeepsWhatTheShaderWrote) {
+  Image img = draw_flat(*r_);
+  ASSERT_EQ(img.width, 32);
+  const float* centre = &img.pixels[(16 * 32 + 16) * 4];
+  EXPECT_EQ(centre[0], 2.5f);
+  EXPECT_EQ(centre[1], -1.0f);
+  EXPECT_EQ(centre[2], 0.125f);
+  EXPECT_EQ(centre[3], 1.0f);
+  // The cube's front face spans [-0.5, 0.5]: the corner keeps the clear colour.
+  EXPECT_EQ(img.pixels[0], 0.25f);
+  EXPECT_EQ(img.pixels[1], 0.5f);
+  EXPECT_EQ(img.pixels[2], 0.75f);
+}
+
+TEST_P(Backends, ARendererMadeAgainDrawsTheSame) {
+  Image first = draw_flat(*r_);
+  r_.reset();  // as grade recycles a worker's renderer: the context (and an EGL display) goes
+  r_ = make(GetParam(), skip_);
+  ASSERT_TRUE(r_);
+  EXPECT_TRUE(same_bits(first, draw_flat(*r_)));
+}
+
+TEST_P(Backends, AnotherFrameSizeGetsItsOwnTarget) {
+  Image small = draw_flat(*r_, 16);
+  Image big = draw_flat(*r_, 64);
+  EXPECT_EQ(small.width, 16);
+  EXPECT_EQ(big.width, 64);
+  EXPECT_EQ(big.pixels[(32 * 64 + 32) * 4], 2.5f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Render, Backends, ::testing::Values("osmesa", "egl"),
+                         [](const auto& info) { return info.param; });
+
+// Goldens blessed through OSMesa must hold through EGL: on one Mesa both reach
+// the same llvmpipe, so every shipped case must come out bit for bit the same
+// (in float, before any quantisation). Both renderers live in one process, which
+// also checks that each makes its own context current before drawing.
+TEST(RenderBackends, OsmesaAndEglDrawTheSameBitsOnEveryShippedCase) {
+  std::string skip;
+  std::unique_ptr<Renderer> osmesa = make("osmesa", skip);
+  if (!osmesa) GTEST_SKIP() << skip;
+  std::unique_ptr<Renderer> egl = make("egl", skip);
+  if (!egl) GTEST_SKIP() << skip;
+  EXPECT_EQ(osmesa->describe(), egl->describe()) << "alternate goldens are keyed by this fingerprint";
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(SC_SOURCE_DIR) + "/cases")) {
+    if (e.path().extension() != ".yaml") continue;
+    CaseLoad l = load_case_file(e.path().string());
+    ASSERT_TRUE(l.spec) << e.path() << sc_test::dump(l.diagnostics);
+    Image a, b;
+    CaseResult ra, rb;
+    ASSERT_TRUE(draw_case(*osmesa, *l.spec, MainSources{}, a, ra)) << e.path() << ": " << ra.message;
+    ASSERT_TRUE(draw_case(*egl, *l.spec, MainSources{}, b, rb)) << e.path() << ": " << rb.message;
+    EXPECT_TRUE(same_bits(a, b)) << e.path() << ": OSMesa and EGL renders differ";
+    ++n;
+  }
+  EXPECT_GE(n, 12);
+}
+
+TEST(RenderBackends, AutomaticFollowsTheEnvironment) {
+  if (!built_with_osmesa() || !built_with_egl()) GTEST_SKIP() << "needs a build with both backends";
+  const char* old = std::getenv("SHADERCHECK_RENDERER");
+  std::string saved = old ? old : "";
+  for (const char* want : {"egl", "osmesa"}) {
+    ::setenv("SHADERCHECK_RENDERER", want, 1);
+    std::string error;
+    std::unique_ptr<Renderer> r = make_renderer(RendererConfig{}, error);
+    if (!r && error.find("cannot load") != std::string::npos) continue;
+    ASSERT_TRUE(r) << error;
+    EXPECT_EQ(r->facts().backend, want);
+  }
+  ::setenv("SHADERCHECK_RENDERER", "nonsense", 1);
+  std::string error;
+  EXPECT_FALSE(make_renderer(RendererConfig{}, error));
+  EXPECT_NE(error.find("SHADERCHECK_RENDERER"), std::string::npos) << error;
+  if (old) ::setenv("SHADERCHECK_RENDERER", saved.c_str(), 1);
+  else ::unsetenv("SHADERCHECK_RENDERER");
+}
+
+TEST(RenderBackends, AMissingLibraryNamesWhatToInstall) {
+  std::string error;
+  EXPECT_EQ(GlLibrary::open("libshadercheck-no-such-gl.so.1", "install libfoo1", error), nullptr);
+  EXPECT_NE(error.find("cannot load libshadercheck-no-such-gl.so.1 (install libfoo1)"), std::string::npos) << error;
+}
+
+TEST(RenderBackends, AnEglDeviceThatDoesNotExistIsAnError) {
+  if (!built_with_egl()) GTEST_SKIP() << "this build has no EGL backend";
+  std::vector<EglDevice> devices;
+  std::string error;
+  if (!list_egl_devices(devices, error)) GTEST_SKIP() << error;
+  RendererConfig c = config_of("egl:device " + std::to_string(devices.size()));
+  std::unique_ptr<Renderer> r = make_renderer(c, error);
+  EXPECT_FALSE(r);
+  EXPECT_NE(error.find("EGL device"), std::string::npos) << error;
+}
+
+// An EGL device (EGL_EXT_platform_device) draws too: on a machine without a GPU
+// Mesa still lists its software device, which must give llvmpipe's bits.
+TEST(RenderBackends, EveryEglDeviceDraws) {
+  if (!built_with_egl()) GTEST_SKIP() << "this build has no EGL backend";
+  std::vector<EglDevice> devices;
+  std::string error;
+  if (!list_egl_devices(devices, error)) GTEST_SKIP() << error;
+  if (devices.empty()) GTEST_SKIP() << "no EGL device";
+  for (const EglDevice& d : devices) {
+    std::string skip;
+    std::unique_ptr<Renderer> r = make("egl:device " + std::to_string(d.index), skip);
+    ASSERT_TRUE(r) << "device " << d.index << ": " << skip;
+    EXPECT_EQ(r->facts().backend, "egl");
+    Image img = draw_flat(*r);
+    EXPECT_EQ(img.pixels[(16 * 32 + 16) * 4], 2.5f) << r->describe();
+  }
+}
