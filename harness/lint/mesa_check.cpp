@@ -1,23 +1,16 @@
 #include "lint/mesa_check.h"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 
-#include <vector>
-
 #include "core/mesa_log.h"
+#include "render/gl_context.h"
 
 namespace sc::lint {
 
 namespace {
 
-// The few OSMesa and GL entry points used, declared here so that no GL header (and
-// no GL library) is needed at build time.
-using Ctx = void*;
-using PFN_CreateContextAttribs = Ctx (*)(const int*, Ctx);
-using PFN_MakeCurrent = unsigned char (*)(Ctx, void*, unsigned, int, int);
-using PFN_DestroyContext = void (*)(Ctx);
+// The few GL entry points used, declared here so that lint needs no GL header. The
+// context (OSMesa or EGL, loaded at run time) is the render layer's (render/gl_context.h).
 using PFN_CreateShader = unsigned (*)(unsigned);
 using PFN_ShaderSource = void (*)(unsigned, int, const char* const*, const int*);
 using PFN_CompileShader = void (*)(unsigned);
@@ -28,10 +21,8 @@ using PFN_AttachShader = void (*)(unsigned, unsigned);
 using PFN_LinkProgram = void (*)(unsigned);
 using PFN_Delete = void (*)(unsigned);
 
-constexpr int kOSMesaFormat = 0x22, kOSMesaRGBA = 0x1908, kOSMesaDepthBits = 0x30, kOSMesaProfile = 0x33,
-              kOSMesaCoreProfile = 0x34, kOSMesaMajor = 0x36, kOSMesaMinor = 0x37;
 constexpr unsigned kVertexShader = 0x8B31, kFragmentShader = 0x8B30, kCompileStatus = 0x8B81,
-                   kLinkStatus = 0x8B82, kInfoLogLength = 0x8B84, kUnsignedByte = 0x1401;
+                   kLinkStatus = 0x8B82, kInfoLogLength = 0x8B84;
 
 // Maps diagnostics whose file is unit.path and whose line is an expanded line back
 // to the user's file and line (through #include).
@@ -47,53 +38,35 @@ void remap(Diagnostics& ds, const StageUnit& unit) {
   }
 }
 
-class OSMesaChecker : public MesaChecker {
+class ContextChecker : public MesaChecker {
  public:
-  ~OSMesaChecker() override {
-    if (ctx_ && destroy_) destroy_(ctx_);
-    if (lib_) ::dlclose(lib_);
-  }
-
   bool init(std::string& error) {
     // Mesa's disk shader cache skips the GLSL linker for a program it has seen, and
     // with it the link warnings: a linter must see them every time.
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 1);
-    lib_ = ::dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib_) {
-      const char* e = ::dlerror();
-      error = std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") + (e ? e : "");
-      return false;
-    }
-    bool ok = sym(create_ctx_, "OSMesaCreateContextAttribs") && sym(make_current_, "OSMesaMakeCurrent") &&
-              sym(destroy_, "OSMesaDestroyContext") && sym(create_shader_, "glCreateShader") &&
+    // The renderer's choice (OSMesa if it loads, else EGL; $SHADERCHECK_RENDERER),
+    // a 3.3 core context whose version was checked: every entry point below is GL 2.0.
+    ctx_ = open_gl_context(RendererConfig{}, error);
+    if (!ctx_) return false;
+    bool ok = sym(create_shader_, "glCreateShader") &&
               sym(shader_source_, "glShaderSource") && sym(compile_, "glCompileShader") &&
               sym(get_shaderiv_, "glGetShaderiv") && sym(shader_log_, "glGetShaderInfoLog") &&
               sym(create_program_, "glCreateProgram") && sym(attach_, "glAttachShader") &&
               sym(link_, "glLinkProgram") && sym(get_programiv_, "glGetProgramiv") &&
               sym(program_log_, "glGetProgramInfoLog") && sym(delete_shader_, "glDeleteShader") &&
               sym(delete_program_, "glDeleteProgram");
-    if (!ok) {
-      error = "libOSMesa.so.8 lacks " + missing_;
-      return false;
-    }
-    const int attribs[] = {kOSMesaFormat, kOSMesaRGBA, kOSMesaDepthBits, 0, kOSMesaProfile, kOSMesaCoreProfile,
-                           kOSMesaMajor, 3, kOSMesaMinor, 3, 0};
-    ctx_ = create_ctx_(attribs, nullptr);
-    if (!ctx_) {
-      error = "OSMesa could not create a 3.3 core context";
-      return false;
-    }
-    buffer_.assign(16 * 16 * 4, 0);
-    if (!make_current_(ctx_, buffer_.data(), kUnsignedByte, 16, 16)) {
-      error = "OSMesaMakeCurrent failed";
-      return false;
-    }
-    return true;
+    if (!ok) error = ctx_->describe() + " lacks " + missing_;
+    return ok;
   }
 
   Diagnostics check(const StageUnit* vs, const StageUnit* fs) override {
     Diagnostics out;
+    std::string error;
+    if (!ctx_->make_current(error)) {
+      out.push_back(make_error(vs ? vs->path : fs ? fs->path : "", 0, 0, "mesa-compile", error));
+      return out;
+    }
     unsigned v = vs ? compile(*vs, kVertexShader, out) : 0;
     unsigned f = fs ? compile(*fs, kFragmentShader, out) : 0;
     if (vs && fs && v && f) {
@@ -116,7 +89,7 @@ class OSMesaChecker : public MesaChecker {
  private:
   template <typename F>
   bool sym(F& f, const char* name) {
-    f = reinterpret_cast<F>(::dlsym(lib_, name));
+    f = reinterpret_cast<F>(ctx_->proc(name));
     if (!f) missing_ = name;
     return f != nullptr;
   }
@@ -152,13 +125,8 @@ class OSMesaChecker : public MesaChecker {
     return s;
   }
 
-  void* lib_ = nullptr;
-  Ctx ctx_ = nullptr;
-  std::vector<unsigned char> buffer_;
+  std::unique_ptr<GlContext> ctx_;
   std::string missing_;
-  PFN_CreateContextAttribs create_ctx_ = nullptr;
-  PFN_MakeCurrent make_current_ = nullptr;
-  PFN_DestroyContext destroy_ = nullptr;
   PFN_CreateShader create_shader_ = nullptr;
   PFN_ShaderSource shader_source_ = nullptr;
   PFN_CompileShader compile_ = nullptr;
@@ -173,7 +141,7 @@ class OSMesaChecker : public MesaChecker {
 }  // namespace
 
 std::unique_ptr<MesaChecker> MesaChecker::open(std::string& error) {
-  auto c = std::make_unique<OSMesaChecker>();
+  auto c = std::make_unique<ContextChecker>();
   if (!c->init(error)) return nullptr;
   return c;
 }

@@ -1,7 +1,8 @@
 // --mesa: a second compiler. Mesa catches what glslang 12 misses (interpolation
 // mismatches, inputs never written, uninitialised use) and reports columns.
-// libOSMesa.so.8 is loaded with dlopen only when --mesa is given, so `shadercheck`
-// never links GL; one 16x16 core 3.3 context serves every pair of a run.
+// The GL context (OSMesa or EGL, render/gl_context.h) is loaded with dlopen only
+// when --mesa is given, so `shadercheck` never links GL; one core 3.3 context
+// serves every pair of a run.
 #pragma once
 #include <memory>
 #include <string>
@@ -13,7 +14,7 @@ namespace sc::lint {
 
 class MesaChecker {
  public:
-  // Loads libOSMesa and makes a context current; null (and `error`) when it cannot.
+  // Loads a GL library and makes a context current; null (and `error`) when it cannot.
   static std::unique_ptr<MesaChecker> open(std::string& error);
   virtual ~MesaChecker() = default;
   // Compiles each stage (and links them when `fragment` is given). Diagnostics use the
