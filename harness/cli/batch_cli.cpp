@@ -111,7 +111,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   print_summary(std::cout, batch.results, summary);
   bool report_failed = false;
   std::string why;
-  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, run_report_json(batch.results, summary), &why)) {
+  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, run_report_json(batch.results, summary, renderer_spec(cli.options.setup.renderer)), &why)) {
     std::cerr << cli.json_path << ": error: cannot write the JSON report: " << why << "\n";
     report_failed = true;
   }

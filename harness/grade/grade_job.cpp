@@ -252,6 +252,7 @@ CaseResult GradeWorker::run_case(const JobSpec& job) {
   ++served_;
   last_files_ = job.files;
   r.renderer = gl_->describe();
+  r.backend = gl_->facts().backend;
 
   Image theirs;
   if (!render_spec(spec, &job.files->vertex, &job.files->fragment, theirs, r)) return r;

@@ -47,6 +47,7 @@ json to_json(const CaseResult& r) {
   for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diag_json(d));
   j["written"] = r.written;
   j["renderer"] = r.renderer;
+  j["backend"] = r.backend;
   return j;
 }
 
@@ -97,6 +98,7 @@ bool case_result_from_json(const std::string& text, CaseResult& out, std::string
     }
     r.written = j.at("written").get<std::vector<std::string>>();
     r.renderer = j.at("renderer");
+    r.backend = j.value("backend", "");  // reports and journals written before it existed lack it
     out = std::move(r);
     return true;
   } catch (const std::exception& e) {
@@ -105,8 +107,10 @@ bool case_result_from_json(const std::string& text, CaseResult& out, std::string
   }
 }
 
-std::string run_report_json(const std::vector<CaseResult>& results, const Summary& s) {
+std::string run_report_json(const std::vector<CaseResult>& results, const Summary& s,
+                            const std::string& renderer_spec) {
   json j;
+  if (!renderer_spec.empty()) j["renderer_spec"] = renderer_spec;
   j["cases"] = json::array();
   for (const auto& r : results) j["cases"].push_back(to_json(r));
   json counts;

@@ -41,6 +41,7 @@ struct CaseResult {
   double time_ms = 0;            // wall time as the parent measured it
   std::vector<std::string> written;  // files written (renders, diffs, goldens)
   std::string renderer;          // GL_RENDERER; GL_VERSION
+  std::string backend;           // the context library that drew it: "osmesa", "egl" (RendererFacts::backend)
 };
 
 struct Summary {

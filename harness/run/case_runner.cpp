@@ -61,7 +61,9 @@ CaseResult CaseRunner::run(const CaseSpec& spec, const std::string& out_stem) {
   r.name = spec.name;
   r.file = spec.file;
   r.renderer = renderer_.describe();
-  if (!check_requirements(spec, renderer_.facts(), r)) return r;
+  const RendererFacts facts = renderer_.facts();
+  r.backend = facts.backend;
+  if (!check_requirements(spec, facts, r)) return r;
 
   Image image;
   if (draw_case(renderer_, spec, MainSources{}, image, r)) {

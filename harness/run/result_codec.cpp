@@ -74,6 +74,7 @@ std::string encode_result(const CaseResult& r) {
   w.pod<uint64_t>(r.written.size());
   for (const std::string& f : r.written) w.str(f);
   w.str(r.renderer);
+  w.str(r.backend);
   return w.take();
 }
 
@@ -113,7 +114,7 @@ bool decode_result(const std::string& bytes, CaseResult& out, std::string& error
     if (!rd.str(f)) return bad("files");
     r.written.push_back(std::move(f));
   }
-  if (!rd.str(r.renderer) || !rd.done()) return bad("trailer");
+  if (!rd.str(r.renderer) || !rd.str(r.backend) || !rd.done()) return bad("trailer");
   out = std::move(r);
   return true;
 }

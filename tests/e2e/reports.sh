@@ -8,10 +8,12 @@ python3 - "$TMP/r.json" "$TMP/r.xml" "$n" <<'PY'
 import json, sys, xml.dom.minidom
 n = int(sys.argv[3])
 r = json.load(open(sys.argv[1]))
-assert set(r) == {"cases", "summary"}, r.keys()
+assert set(r) == {"renderer_spec", "cases", "summary"}, r.keys()
+assert r["renderer_spec"] == "auto", r["renderer_spec"]
 for c in r["cases"]:
-    for k in ("name", "file", "verdict", "message", "metrics", "time_ms"):
+    for k in ("name", "file", "verdict", "message", "metrics", "time_ms", "renderer", "backend"):
         assert k in c, k
+    assert c["backend"] in ("osmesa", "egl"), c["backend"]
     m = c["metrics"]
     assert c["verdict"] == "fail"
     for k in ("value", "x", "y", "channel"):

@@ -45,6 +45,7 @@ CaseResult full_result() {
   r.time_ms = 61.25;
   r.written = {"out/specular-highlight.png", "out/specular-highlight.diff.png"};
   r.renderer = "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6";
+  r.backend = "egl";
   return r;
 }
 
@@ -86,6 +87,7 @@ void expect_same(const CaseResult& a, const CaseResult& b) {
   EXPECT_EQ(a.time_ms, b.time_ms);
   EXPECT_EQ(a.written, b.written);
   EXPECT_EQ(a.renderer, b.renderer);
+  EXPECT_EQ(a.backend, b.backend);
 }
 
 CaseResult round_trip(const CaseResult& r) {
@@ -233,6 +235,26 @@ TEST(ResultJson, RunReportHasCasesAndSummary) {
   EXPECT_EQ(sum["verdicts"]["crash"], 1);
   EXPECT_EQ(sum["verdicts"]["link_error"], 0);
   EXPECT_EQ(sum["verdicts"]["error"], 0);
+}
+
+TEST(ResultJson, BackendPerCaseAndTheRendererAskedFor) {
+  std::vector<CaseResult> rs = mixed_results();
+  rs[0].backend = "egl";
+  json j = json::parse(run_report_json(rs, summarize(rs, 1), "egl:device 1"));
+  EXPECT_EQ(j["renderer_spec"], "egl:device 1");
+  EXPECT_EQ(j["cases"][0]["backend"], "egl");
+  EXPECT_EQ(j["cases"][0]["renderer"], rs[0].renderer);
+  EXPECT_FALSE(json::parse(run_report_json(rs, summarize(rs, 1))).contains("renderer_spec"));
+}
+
+TEST(ResultJson, AResultWrittenBeforeTheBackendFieldStillReads) {
+  json j = json::parse(case_result_to_json(full_result()));
+  j.erase("backend");
+  CaseResult back;
+  std::string err;
+  ASSERT_TRUE(case_result_from_json(j.dump(), back, err)) << err;
+  EXPECT_EQ(back.backend, "");
+  EXPECT_EQ(back.renderer, full_result().renderer);
 }
 
 TEST(ResultJson, EmptyRunReport) {

@@ -62,6 +62,7 @@ CaseResult sample() {
   r.time_ms = 12.5;
   r.written = {"out/a.png", "out/a.diff.png"};
   r.renderer = "llvmpipe; 4.5";
+  r.backend = "osmesa";
   return r;
 }
 
@@ -81,6 +82,7 @@ TEST(ResultCodec, RoundTripsEveryField) {
   EXPECT_EQ(back.phases.draw, 0.5);
   EXPECT_EQ(back.written, r.written);
   EXPECT_EQ(back.renderer, r.renderer);
+  EXPECT_EQ(back.backend, r.backend);
 }
 
 TEST(ResultCodec, CutOrCorruptMessagesAreRejectedNotTrusted) {
