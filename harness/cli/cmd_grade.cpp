@@ -6,6 +6,7 @@
 
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "grade/grade_run.h"
 
@@ -43,6 +44,7 @@ int cmd_grade(int argc, char** argv) {
   app.add_flag("--reference", o.reference,
                "compare with the reference shaders rendered on the fly instead of the stored goldens");
   app.add_flag("--no-lint", no_lint, "leave out the lint findings");
+  add_renderer_option(app, o.renderer);
   app.add_flag("--fresh", o.fresh, "ignore the journal in --out and grade everything again");
   app.add_flag("--progress", bar, "always draw the progress bar");
   app.add_flag("--no-progress", plain, "one plain line per finished job, even on a terminal");

@@ -9,6 +9,7 @@
 #include "accuracy/mutation_run.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 #include "run/batch.h"
@@ -64,6 +65,8 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--timeout", pool.timeout_s, "time limit per mutant and case in seconds (default 10)");
   app.add_option("--min-score", min_score, "exit 1 below this mutation score in percent (default 100)");
   app.add_option("--driver", driver, "GALLIUM_DRIVER for the workers (llvmpipe, softpipe)");
+  RendererConfig renderer;
+  add_renderer_option(app, renderer);
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
   app.add_flag("-v,--verbose", verbose, "also list killed and invalid mutants");
@@ -96,6 +99,7 @@ int cmd_mutate(int argc, char** argv) {
   }
   MutationOptions options;
   options.pool = pool;
+  options.setup.renderer = renderer;
   options.setup.renderer.driver = driver;
   options.only = only;
   MutationReport r = run_mutation(specs, options);

@@ -1,5 +1,6 @@
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 
 namespace sc {
 
@@ -13,6 +14,7 @@ int cmd_render(int argc, char** argv) {
   app.add_option("--timeout", cli.options.pool.timeout_s, "time limit in seconds (default 10)");
   app.add_option("--vertex", cli.options.vertex_override, "use this vertex shader for the main object");
   app.add_option("--fragment", cli.options.fragment_override, "use this fragment shader for the main object");
+  add_renderer_option(app, cli.options.setup.renderer);
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.paths = {case_path};

@@ -7,6 +7,7 @@
 #include "accuracy/sweep_run.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 
@@ -35,6 +36,7 @@ int cmd_sweep(int argc, char** argv) {
   app.add_option("--timeout", o.pool.timeout_s, "time limit per job in seconds (default 10)");
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
   app.add_flag("-q,--quiet", quiet, "no progress on standard error");
+  add_renderer_option(app, o.setup.renderer);
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;

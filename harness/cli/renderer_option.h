@@ -14,8 +14,8 @@ inline CLI::Option* add_renderer_option(CLI::App& app, RendererConfig& config) {
             std::string error;
             if (!parse_renderer_spec(text, config, error)) throw CLI::ValidationError("--renderer", error);
           },
-          "GL implementation: auto (OSMesa if built in, else EGL), osmesa, egl (surfaceless: llvmpipe), "
-          "egl:device N (a GPU's EGL device)")
+          "GL implementation: auto ($SHADERCHECK_RENDERER if set, else OSMesa if it loads, else EGL), "
+          "osmesa, egl (surfaceless: llvmpipe), egl:device N (an EGL device, e.g. a GPU)")
       ->type_name("NAME");
 }
 
