@@ -268,7 +268,7 @@ class EglContext final : public GlContext {
       // state still points at it is only marked for deletion.
       std::string ignored;
       make_current(ignored);
-      egl_.MakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      deactivate();
       egl_.DestroyContext(dpy_, ctx_);
       released();
     }
@@ -291,6 +291,7 @@ class EglContext final : public GlContext {
     error = describe() + ": " + egl_error(egl_, "eglMakeCurrent");
     return false;
   }
+  void deactivate() override { egl_.MakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
 
  private:
   const EglApi& egl_;

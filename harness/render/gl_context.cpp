@@ -11,10 +11,9 @@
 namespace sc {
 namespace {
 
-// The context made current last on this thread through GlContext::make_current.
-// Both backends share Mesa's dispatch, so a context that is not this one must be
-// made current again before its GL calls (tests hold an OSMesa and an EGL context).
-thread_local const GlContext* t_current = nullptr;
+// The context made current last on this thread through GlContext::make_current,
+// the only one any backend thinks is current (the others were released).
+thread_local GlContext* t_current = nullptr;
 
 bool version_ok(GlContext& ctx, std::string& error) {
   // glGetString is GL 1.0: there in every context, so its pointer is safe to call.
@@ -36,6 +35,10 @@ GlContext::~GlContext() {
 
 bool GlContext::make_current(std::string& error) {
   if (t_current == this) return true;
+  if (t_current) {
+    t_current->deactivate();
+    t_current = nullptr;
+  }
   if (!activate(error)) {
     t_current = nullptr;
     return false;

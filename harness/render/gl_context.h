@@ -41,6 +41,12 @@ class GlContext {
   GlContext() = default;
   // The backend's make-current call.
   virtual bool activate(std::string& error) = 0;
+  // The backend's release (nothing current on this thread afterwards). Called
+  // before another context is made current: OSMesa and Mesa's EGL share one GL
+  // dispatch, and glvnd's eglMakeCurrent does nothing for a context it still
+  // thinks current, so without the release an EGL renderer would draw into the
+  // OSMesa context that was made current after it (measured).
+  virtual void deactivate() = 0;
   // For destructors, after they released the context: nothing is current now.
   void released();
 };

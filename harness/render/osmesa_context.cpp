@@ -67,7 +67,12 @@ class OsmesaContext final : public GlContext {
 
   ~OsmesaContext() override {
     if (!ctx_) return;
-    api_.DestroyContext(ctx_);  // OSMesa unbinds a current context itself
+    // Destroyed while current and then released, as EGL's: Mesa binds a context
+    // to tear it down, which would leave another context's dispatch pointing here.
+    std::string ignored;
+    make_current(ignored);
+    deactivate();
+    api_.DestroyContext(ctx_);
     released();
   }
 
@@ -81,6 +86,7 @@ class OsmesaContext final : public GlContext {
     error = "OSMesaMakeCurrent failed";
     return false;
   }
+  void deactivate() override { api_.MakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
  private:
   const OsmesaApi& api_;

@@ -34,7 +34,8 @@ sc_unit_test(unit_render_config_test render_config_test.cpp)
 target_link_libraries(unit_render_config_test PRIVATE sc_glcontext sc_core GTest::gtest_main)
 
 sc_unit_test(unit_render_backend_test render_backend_test.cpp)
-target_link_libraries(unit_render_backend_test PRIVATE sc_run sc_render sc_glcontext sc_cases sc_core GTest::gtest_main)
+target_link_libraries(unit_render_backend_test PRIVATE sc_run sc_render sc_glcontext sc_cases sc_core sc_gl_headers
+                      GTest::gtest_main)
 
 # What the e2e renderer tests ask about this machine's backends and EGL devices.
 add_executable(render_probe render_probe.cpp)

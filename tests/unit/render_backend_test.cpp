@@ -1,6 +1,7 @@
 // Each GL backend through the real libraries: the context it makes, the float
 // target, recycling, errors, and that OSMesa and EGL draw the same bits. A
 // backend whose library is not installed is skipped with the loader's reason.
+#include <GL/glcorearb.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -133,8 +134,8 @@ INSTANTIATE_TEST_SUITE_P(Render, Backends, ::testing::Values("osmesa", "egl"),
 
 // Goldens blessed through OSMesa must hold through EGL: on one Mesa both reach
 // the same llvmpipe, so every shipped case must come out bit for bit the same
-// (in float, before any quantisation). Both renderers live in one process, which
-// also checks that each makes its own context current before drawing.
+// (in float, before any quantisation). Both renderers live in one process and
+// alternate; that each really draws in its own context is the next test's.
 TEST(RenderBackends, OsmesaAndEglDrawTheSameBitsOnEveryShippedCase) {
   std::string skip;
   std::unique_ptr<Renderer> osmesa = make("osmesa", skip);
@@ -155,6 +156,62 @@ TEST(RenderBackends, OsmesaAndEglDrawTheSameBitsOnEveryShippedCase) {
     ++n;
   }
   EXPECT_GE(n, 12);
+}
+
+// A context's own state, read through its own function pointers.
+struct ContextProbe {
+  std::unique_ptr<GlContext> ctx;
+  PFNGLCLEARCOLORPROC clear_color = nullptr;
+  PFNGLGETFLOATVPROC get_floatv = nullptr;
+
+  explicit ContextProbe(const std::string& spec) {
+    std::string error;
+    ctx = open_gl_context(config_of(spec), error);
+    if (!ctx) return;
+    clear_color = reinterpret_cast<PFNGLCLEARCOLORPROC>(ctx->proc("glClearColor"));
+    get_floatv = reinterpret_cast<PFNGLGETFLOATVPROC>(ctx->proc("glGetFloatv"));
+  }
+  void set(float red) {
+    std::string error;
+    ASSERT_TRUE(ctx->make_current(error)) << error;
+    clear_color(red, 0, 0, 1);
+  }
+  float get() {
+    std::string error;
+    EXPECT_TRUE(ctx->make_current(error)) << error;
+    float v[4] = {-1, -1, -1, -1};
+    get_floatv(GL_COLOR_CLEAR_VALUE, v);
+    return v[0];
+  }
+};
+
+// OSMesa and Mesa's EGL share one GL dispatch, and glvnd skips eglMakeCurrent for
+// the context it thinks current: unless a switch releases the other backend's
+// context first, one context's calls land in the other (this failed before).
+// Each context keeps its own clear colour through switches and destructions.
+// Sets a clear colour per context, reads them back through switches, destroys
+// the first and reads the others again.
+void expect_own_state(const std::vector<std::string>& specs) {
+  std::vector<std::unique_ptr<ContextProbe>> probes;
+  for (const auto& s : specs) {
+    probes.push_back(std::make_unique<ContextProbe>(s));
+    if (!probes.back()->ctx) GTEST_SKIP() << s << " does not work here";
+  }
+  for (size_t i = 0; i < probes.size(); ++i) probes[i]->set(0.25f * (i + 1));
+  for (int round = 0; round < 2; ++round)
+    for (size_t i = 0; i < probes.size(); ++i)
+      EXPECT_EQ(probes[i]->get(), 0.25f * (i + 1)) << probes[i]->ctx->describe() << ", round " << round;
+  // The first one goes (made current to be torn down); the others still get their own calls.
+  probes.erase(probes.begin());
+  for (size_t i = 0; i < probes.size(); ++i)
+    EXPECT_EQ(probes[i]->get(), 0.25f * (i + 2)) << probes[i]->ctx->describe() << " after a destruction";
+}
+
+TEST(RenderBackends, EachContextGetsItsOwnCallsWhenSeveralAreAlive) {
+  if (!built_with_osmesa() || !built_with_egl()) GTEST_SKIP() << "needs a build with both backends";
+  expect_own_state({"osmesa", "egl"});           // the case that failed: one of each
+  expect_own_state({"egl", "osmesa"});
+  expect_own_state({"osmesa", "egl", "egl"});    // two on one EGL display
 }
 
 TEST(RenderBackends, AutomaticFollowsTheEnvironment) {
