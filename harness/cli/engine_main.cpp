@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/exit_status.h"
+#include "render/gl_context.h"
 
 int main(int argc, char** argv) {
   using namespace sc;
@@ -14,7 +15,12 @@ int main(int argc, char** argv) {
     return to_int(ExitStatus::usage);
   }
   const CommandInfo* cmd = find_command(argv[1]);
-  if (cmd && cmd->binary == Binary::engine && cmd->handler) return cmd->handler(argc - 1, argv + 1);
+  if (cmd && cmd->binary == Binary::engine && cmd->handler) {
+    // Before any worker is forked: each then finds libOSMesa/libEGL mapped, as when
+    // the engine linked OSMesa, instead of loading them itself.
+    preload_gl_libraries();
+    return cmd->handler(argc - 1, argv + 1);
+  }
   std::cerr << "shadercheck-engine: error: '" << argv[1] << "' is not a rendering command\n\n"
             << top_level_help("shadercheck");
   return to_int(ExitStatus::usage);

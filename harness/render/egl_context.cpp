@@ -21,9 +21,6 @@
 namespace sc {
 namespace {
 
-const char* const kSoname = "libEGL.so.1";
-const char* const kInstall = "install libegl1 libegl-mesa0";
-
 struct EglApi {
   PFNEGLGETPROCADDRESSPROC GetProcAddress = nullptr;
   PFNEGLGETERRORPROC GetError = nullptr;
@@ -76,7 +73,7 @@ struct LoadedApi {
 LoadedApi load_api() {
   LoadedApi out;
   EglApi& a = out.api;
-  const GlLibrary* lib = GlLibrary::open(kSoname, kInstall, out.error);
+  const GlLibrary* lib = GlLibrary::open(kEglSoname, kEglInstall, out.error);
   if (!lib) return out;
   std::string missing;
   if (!(lib->bind(a.GetProcAddress, "eglGetProcAddress", missing) && lib->bind(a.GetError, "eglGetError", missing) &&
@@ -86,7 +83,7 @@ LoadedApi load_api() {
         lib->bind(a.CreateContext, "eglCreateContext", missing) &&
         lib->bind(a.DestroyContext, "eglDestroyContext", missing) &&
         lib->bind(a.MakeCurrent, "eglMakeCurrent", missing))) {
-    out.error = std::string(kSoname) + " lacks " + missing;
+    out.error = std::string(kEglSoname) + " lacks " + missing;
     return out;
   }
   // EGL_NO_DISPLAY: the client extensions (EGL_EXT_client_extensions); null without them.
@@ -168,7 +165,7 @@ std::map<EGLDisplay, int> g_display_users;
 // The display for `device` (< 0: surfaceless), initialised; `where` says which.
 EGLDisplay open_display(const EglApi& egl, int device, std::string& where, std::string& error) {
   if (!egl.GetPlatformDisplayEXT) {
-    error = "EGL offers no platform displays (EGL_EXT_platform_base; " + std::string(kInstall) + ")";
+    error = "EGL offers no platform displays (EGL_EXT_platform_base; " + std::string(kEglInstall) + ")";
     return EGL_NO_DISPLAY;
   }
   EGLDisplay dpy = EGL_NO_DISPLAY;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "render/gl_backends.h"
+#include "render/gl_library.h"
 
 namespace sc {
 namespace {
@@ -48,6 +49,15 @@ bool GlContext::make_current(std::string& error) {
 }
 
 void GlContext::released() { t_current = nullptr; }
+
+void preload_gl_libraries() {
+  std::string ignored;
+  if (built_with_osmesa()) GlLibrary::open(kOsmesaSoname, kOsmesaInstall, ignored);
+  if (built_with_egl()) {
+    GlLibrary::open(kEglSoname, kEglInstall, ignored);
+    GlLibrary::open(kMesaEglVendorSoname, kEglInstall, ignored);
+  }
+}
 
 bool built_with_osmesa() {
 #ifdef SC_HAVE_OSMESA

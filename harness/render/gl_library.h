@@ -8,6 +8,15 @@
 
 namespace sc {
 
+// The context libraries, and the Debian packages that install them.
+constexpr const char* kOsmesaSoname = "libOSMesa.so.8";
+constexpr const char* kOsmesaInstall = "install libosmesa6";
+constexpr const char* kEglSoname = "libEGL.so.1";  // glvnd; Mesa's EGL is the vendor library libegl-mesa0
+constexpr const char* kEglInstall = "install libegl1 libegl-mesa0";
+// glvnd loads it on the first EGL call (its egl_vendor.d entry names it so); from
+// Mesa 24 on it links the whole Gallium driver, LLVM included.
+constexpr const char* kMesaEglVendorSoname = "libEGL_mesa.so.0";
+
 // A library loaded once per process and never unloaded: Mesa leaves threads and
 // atexit handlers behind that must not outlive their code.
 class GlLibrary {

@@ -19,8 +19,6 @@ struct OsmesaApi {
   decltype(&OSMesaGetProcAddress) GetProcAddress = nullptr;
 };
 
-const char* const kSoname = "libOSMesa.so.8";
-
 struct LoadedApi {
   OsmesaApi api;
   std::string error;  // why it cannot be used; "" when it can
@@ -28,13 +26,13 @@ struct LoadedApi {
 
 LoadedApi load_api() {
   LoadedApi out;
-  const GlLibrary* lib = GlLibrary::open(kSoname, "install libosmesa6", out.error);
+  const GlLibrary* lib = GlLibrary::open(kOsmesaSoname, kOsmesaInstall, out.error);
   std::string missing;
   if (lib && !(lib->bind(out.api.CreateContextAttribs, "OSMesaCreateContextAttribs", missing) &&
                lib->bind(out.api.MakeCurrent, "OSMesaMakeCurrent", missing) &&
                lib->bind(out.api.DestroyContext, "OSMesaDestroyContext", missing) &&
                lib->bind(out.api.GetProcAddress, "OSMesaGetProcAddress", missing)))
-    out.error = std::string(kSoname) + " lacks " + missing;
+    out.error = std::string(kOsmesaSoname) + " lacks " + missing;
   return out;
 }
 
@@ -78,7 +76,7 @@ class OsmesaContext final : public GlContext {
 
   GlProc proc(const char* name) const override { return api_.GetProcAddress(name); }
   const char* backend() const override { return "osmesa"; }
-  std::string describe() const override { return std::string("osmesa (") + kSoname + ")"; }
+  std::string describe() const override { return std::string("osmesa (") + kOsmesaSoname + ")"; }
 
  protected:
   bool activate(std::string& error) override {
