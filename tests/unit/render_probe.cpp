@@ -10,8 +10,20 @@
 //     device 1 gpu: NVIDIA ... /dev/dri/renderD128
 //   render_probe --renderer SPEC CASE.yaml...
 //     one line per case: its name and the digest of its RGBA32F render's bits
+//   render_probe --first-context SPEC N
+//     a worker's first context as the engine's workers make it: N forked children
+//     each make a renderer, first with nothing loaded in the parent, then after
+//     preload_gl_libraries() (what the engine does); medians of wall and CPU ms
 //
 // Exit status 0 when at least one backend works (or every case rendered), 1 otherwise.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -102,6 +114,66 @@ int digests(const std::string& spec, const std::vector<std::string>& files) {
   return bad ? 1 : 0;
 }
 
+double cpu_ms() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
+// N children, each timing make_renderer right after the fork; medians of {wall, CPU}.
+bool time_children(const RendererConfig& c, int n, double& wall, double& cpu) {
+  std::vector<double> w, u;
+  for (int i = 0; i < n; ++i) {
+    int fd[2];
+    if (::pipe(fd) != 0) return false;
+    pid_t pid = ::fork();
+    if (pid == 0) {
+      double c0 = cpu_ms();
+      auto t0 = std::chrono::steady_clock::now();
+      std::string error;
+      bool ok = make_renderer(c, error) != nullptr;
+      double v[2] = {std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                     cpu_ms() - c0};
+      if (!ok) v[0] = -1;
+      ssize_t ignored = ::write(fd[1], v, sizeof v);
+      (void)ignored;
+      ::_exit(ok ? 0 : 1);
+    }
+    double v[2] = {-1, -1};
+    ssize_t got = ::read(fd[0], v, sizeof v);
+    ::waitpid(pid, nullptr, 0);
+    ::close(fd[0]);
+    ::close(fd[1]);
+    if (got != sizeof v || v[0] < 0) return false;
+    w.push_back(v[0]);
+    u.push_back(v[1]);
+  }
+  std::sort(w.begin(), w.end());
+  std::sort(u.begin(), u.end());
+  wall = w[w.size() / 2];
+  cpu = u[u.size() / 2];
+  return true;
+}
+
+int first_context(const std::string& spec, int n) {
+  RendererConfig c;
+  std::string error;
+  if (!parse_renderer_spec(spec, c, error) || n < 1) {
+    std::cerr << "render_probe: " << (n < 1 ? "N must be at least 1" : error) << "\n";
+    return 2;
+  }
+  double w0, c0, w1, c1;
+  if (!time_children(c, n, w0, c0)) {
+    std::cerr << "render_probe: " << spec << ": no renderer in a forked child\n";
+    return 1;
+  }
+  preload_gl_libraries();
+  if (!time_children(c, n, w1, c1)) return 1;
+  std::printf("%s first context in a forked worker, median of %d (ms): nothing preloaded wall %.1f CPU %.1f; "
+              "libraries preloaded wall %.1f CPU %.1f\n", spec.c_str(), n, w0, c0, w1, c1);
+  return 0;
+}
+
 int list() {
   int working = 0;
   for (const char* name : {"osmesa", "egl"}) {
@@ -135,6 +207,7 @@ int list() {
 int main(int argc, char** argv) {
   if (argc == 1) return list();
   if (argc >= 3 && std::strcmp(argv[1], "--renderer") == 0) return digests(argv[2], {argv + 3, argv + argc});
-  std::cerr << "usage: render_probe [--renderer SPEC CASE.yaml...]\n";
+  if (argc == 4 && std::strcmp(argv[1], "--first-context") == 0) return first_context(argv[2], std::atoi(argv[3]));
+  std::cerr << "usage: render_probe [--renderer SPEC CASE.yaml... | --first-context SPEC N]\n";
   return 2;
 }
