@@ -67,8 +67,8 @@ bool backends_to_try(const RendererConfig& config, const char* env_spec, std::ve
 // Mesa's EGL vendor library) without making any context or display, so that
 // worker processes forked afterwards find them loaded instead of each loading
 // and relocating them, LLVM included, after the fork: a worker's first context
-// then costs ~7 instead of ~26 ms of CPU through OSMesa, ~15 instead of ~35
-// through EGL on Debian 12 and ~19 instead of ~50 on sid (docs/BENCHMARKS.md).
+// then costs ~5 instead of ~19-25 ms of CPU through OSMesa, ~11-15 instead of ~25-35
+// through EGL on Debian 12 and ~19 instead of ~38 on sid (docs/BENCHMARKS.md).
 // Starts no thread, so it is safe before fork. Libraries that are not installed
 // are skipped quietly: open_gl_context reports them when a context is asked for.
 void preload_gl_libraries();
