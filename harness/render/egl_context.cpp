@@ -260,6 +260,7 @@ class EglContext final : public GlContext {
   }
 
   ~EglContext() override {
+    if (GlLibrary::exiting()) return;  // EGL may be torn down already; the process is going
     if (ctx_ != EGL_NO_CONTEXT) {
       // Release it while it is current: a context destroyed while another thread
       // state still points at it is only marked for deletion.

@@ -2,11 +2,22 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <mutex>
 
 namespace sc {
+namespace {
+
+std::atomic<bool> g_exiting{false};
+
+void mark_exiting() { g_exiting = true; }
+
+}  // namespace
+
+bool GlLibrary::exiting() { return g_exiting; }
 
 const GlLibrary* GlLibrary::open(const char* soname, const char* install_hint, std::string& error) {
   static std::mutex mu;
@@ -22,6 +33,9 @@ const GlLibrary* GlLibrary::open(const char* soname, const char* install_hint, s
     error = std::string("cannot load ") + soname + " (" + install_hint + "): " + (why ? why : "unknown reason");
     return nullptr;
   }
+  // Registered after the library's own static destructors, so it runs before them
+  // at exit (see exiting()).
+  std::atexit(mark_exiting);
   auto lib = std::unique_ptr<GlLibrary>(new GlLibrary(soname, h));
   const GlLibrary* out = lib.get();
   loaded.emplace(soname, std::move(lib));

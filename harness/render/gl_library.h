@@ -30,6 +30,13 @@ class GlLibrary {
   void* symbol(const char* name) const;
   const std::string& soname() const { return soname_; }
 
+  // True once exit() has begun tearing down the libraries loaded here. A context
+  // destroyed after that (one held in a static) must not call into them: their
+  // own static destructors (LLVM's, Mesa's) were registered after the holder's
+  // and so have already run. Contexts skip their teardown then; the process is
+  // going anyway.
+  static bool exiting();
+
   // Looks up `name` and stores it in `fn` cast to its type; on failure records the
   // name in `missing` (the first one) and returns false.
   template <typename F>

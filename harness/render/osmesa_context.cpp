@@ -64,7 +64,7 @@ class OsmesaContext final : public GlContext {
   }
 
   ~OsmesaContext() override {
-    if (!ctx_) return;
+    if (!ctx_ || GlLibrary::exiting()) return;
     // Destroyed while current and then released, as EGL's: Mesa binds a context
     // to tear it down, which would leave another context's dispatch pointing here.
     std::string ignored;

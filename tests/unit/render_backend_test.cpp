@@ -3,6 +3,8 @@
 // backend whose library is not installed is skipped with the loader's reason.
 #include <GL/glcorearb.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -212,6 +214,49 @@ TEST(RenderBackends, EachContextGetsItsOwnCallsWhenSeveralAreAlive) {
   expect_own_state({"osmesa", "egl"});           // the case that failed: one of each
   expect_own_state({"egl", "osmesa"});
   expect_own_state({"osmesa", "egl", "egl"});    // two on one EGL display
+}
+
+// A renderer held in a static outlives the libraries' own static destructors
+// (LLVM's, Mesa's: registered when dlopen loaded them, after the holder's), so
+// at exit its context must not call into them. This crashed (SIGSEGV after the
+// last test) before contexts skipped their teardown during exit. The child is
+// this binary run again (a fresh process: this one has had GL contexts, whose
+// threads and locks a plain fork would not carry over) with only the helper
+// test below selected.
+TEST(RenderBackends, ARendererInAStaticDoesNotCrashTheExit) {
+  for (const char* name : {"osmesa", "egl"}) {
+    if (std::string(name) == "osmesa" ? !built_with_osmesa() : !built_with_egl()) continue;
+    pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::setenv("SC_STATIC_RENDERER_CHILD", name, 1);
+      ::execl("/proc/self/exe", "unit_render_backend_test", "--gtest_filter=RenderBackends.StaticRendererChild",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 4) continue;  // library not installed here
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << name << ": the child " << (WIFSIGNALED(status) ? "died of signal " : "exited ")
+        << (WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+  }
+}
+
+// The child's half (does nothing unless the test above started it).
+TEST(RenderBackends, StaticRendererChild) {
+  const char* name = std::getenv("SC_STATIC_RENDERER_CHILD");
+  if (!name) GTEST_SKIP() << "run by ARendererInAStaticDoesNotCrashTheExit";
+  static std::unique_ptr<Renderer> held;
+  std::string error;
+  held = make_renderer(config_of(name), error);
+  if (!held) ::_exit(error.find("cannot load") != std::string::npos ? 4 : 3);
+  // A shipped case drawn, as in a real run (compiled and JIT-compiled programs).
+  CaseLoad l = load_case_file(std::string(SC_SOURCE_DIR) + "/cases/specular/specular-highlight.yaml");
+  Image img;
+  CaseResult r;
+  if (!l.spec || !draw_case(*held, *l.spec, MainSources{}, img, r)) ::_exit(5);
+  std::exit(0);      // every static destructor runs, the libraries' included
 }
 
 TEST(RenderBackends, AutomaticFollowsTheEnvironment) {
