@@ -63,6 +63,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 # Depends from the executables' shared libraries (dpkg-shlibdeps, package dpkg-dev).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The GL context libraries are loaded with dlopen (render/gl_library.cpp), so
+# dpkg-shlibdeps cannot see them: OSMesa where Debian has it (12, 13), else EGL
+# (libegl1 brings Mesa's EGL vendor library and, from Debian 13 on, llvmpipe).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 | libegl1")
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -219,7 +219,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   print_summary(con, batch.results, summary, style);
   con.flush();
   bool report_failed = false;
-  if (!cli.json_path.empty() && !write_report(cli.json_path, run_report_json(batch.results, summary), "JSON report"))
+  if (!cli.json_path.empty() && !write_report(cli.json_path, run_report_json(batch.results, summary, renderer_spec(cli.options.setup.renderer)), "JSON report"))
     report_failed = true;
   if (!cli.junit_path.empty() &&
       !write_report(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), "JUnit report"))

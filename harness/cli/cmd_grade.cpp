@@ -7,6 +7,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "grade/grade_run.h"
 
@@ -47,6 +48,7 @@ int cmd_grade(int argc, char** argv) {
   app.add_flag("!--no-sandbox", o.sandbox, "let workers keep their file, network and process rights");
   app.add_flag("--no-explain", no_explain,
                "do not name the likely cause of failing images (saves rendering candidate mistakes)");
+  add_renderer_option(app, o.renderer);
   app.add_flag("--fresh", o.fresh, "ignore the journal in --out and grade everything again");
   app.add_flag("--progress", bar, "always draw the progress bar");
   app.add_flag("--no-progress", plain, "one plain line per finished job, even on a terminal");

@@ -10,6 +10,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/progress.h"
 #include "core/terminal.h"
@@ -69,6 +70,8 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--min-score", min_score, "exit 1 below this mutation score in percent (default 100)")
       ->check(finite_range(0, 100));
   app.add_option("--driver", driver, "GALLIUM_DRIVER for the workers (llvmpipe, softpipe)");
+  RendererConfig renderer;
+  add_renderer_option(app, renderer);
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
   app.add_flag("!--no-sandbox", sandbox, "let workers keep their file, network and process rights");
@@ -103,6 +106,7 @@ int cmd_mutate(int argc, char** argv) {
   }
   MutationOptions options;
   options.pool = pool;
+  options.setup.renderer = renderer;
   options.setup.renderer.driver = driver;
   options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   options.setup.sandbox = worker_sandbox_base(sandbox);

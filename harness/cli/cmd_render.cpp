@@ -11,6 +11,7 @@
 #include "core/text_util.h"
 
 namespace fs = std::filesystem;
+#include "cli/renderer_option.h"
 
 namespace sc {
 namespace {
@@ -50,6 +51,7 @@ int cmd_render(int argc, char** argv) {
   app.add_option("--vertex", cli.options.vertex_override, "use this vertex shader for the main object");
   app.add_option("--fragment", cli.options.fragment_override, "use this fragment shader for the main object");
   add_color_option(app, cli.color);
+  add_renderer_option(app, cli.options.setup.renderer);
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.paths = {case_path};

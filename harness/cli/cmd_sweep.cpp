@@ -8,6 +8,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/renderer_option.h"
 #include "core/exit_status.h"
 #include "core/progress.h"
 #include "core/terminal.h"
@@ -42,6 +43,7 @@ int cmd_sweep(int argc, char** argv) {
       ->check(finite_range(0.05, 86400.0));
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
   app.add_flag("-q,--quiet", quiet, "no progress bar (drawn on standard error when that is a terminal) and no table");
+  add_renderer_option(app, o.setup.renderer);
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;

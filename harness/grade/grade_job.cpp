@@ -278,6 +278,7 @@ bool GradeWorker::ensure_renderer(const JobSpec& job, CaseResult& r) {
   ++served_;
   last_files_ = job.files;
   r.renderer = gl_->describe();
+  r.backend = gl_->facts().backend;
   return true;
 }
 

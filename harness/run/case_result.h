@@ -53,6 +53,7 @@ struct CaseResult {
   std::string renderer;          // GL_RENDERER; GL_VERSION
   CaseImages images;             // --html
   std::vector<std::string> shaders;  // the case's shader files (filled in the parent from the case file)
+  std::string backend;           // the context library that drew it: "osmesa", "egl" (RendererFacts::backend)
 };
 
 struct Summary {

@@ -11,7 +11,8 @@ deb=$(ls "$TMP"/pkg/shadercheck_*.deb)
 [ -f "$deb" ] || fail "no .deb in $TMP/pkg"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
-for lib in libosmesa6 libopenimageio2.4 libyaml-cpp0.7 libc6 libstdc++6; do
+grep -q 'libosmesa6 | libegl1' <<<"$depends" || fail "Depends lacks a GL context library (dlopen'ed): $depends"
+for lib in libopenimageio libyaml-cpp libc6 libstdc++6; do
   grep -q "$lib" <<<"$depends" || fail "Depends lacks $lib: $depends"
 done
 [ "$(dpkg-deb -f "$deb" Package)" = shadercheck ] || fail "package name"

@@ -63,6 +63,7 @@ CaseResult sample() {
   r.written = {"out/a.png", "out/a.diff.png"};
   r.renderer = "llvmpipe; 4.5";
   r.images = {"images/a.png", "images/a.golden.png", "images/a.diff.png", "images/a.mask.png"};
+  r.backend = "osmesa";
   return r;
 }
 
@@ -86,6 +87,7 @@ TEST(ResultCodec, RoundTripsEveryField) {
   EXPECT_EQ(back.images.golden, r.images.golden);
   EXPECT_EQ(back.images.diff, r.images.diff);
   EXPECT_EQ(back.images.mask, r.images.mask);
+  EXPECT_EQ(back.backend, r.backend);
 }
 
 TEST(ResultCodec, CutOrCorruptMessagesAreRejectedNotTrusted) {
