@@ -16,7 +16,7 @@ class LoopBoundTooLarge : public Rule {
  public:
   const char* id() const override { return "loop-bound-too-large"; }
   Severity default_severity() const override { return Severity::warning; }
-  const char* doc() const override { return "a loop whose constant bound allows more than 65535 iterations (llvmpipe silently stops there)"; }
+  const char* doc() const override { return "a loop whose constant bound allows more than 65535 iterations (Mesa 22's llvmpipe, Debian 12's, silently stops there)"; }
   const char* help() const override {
     return "llvmpipe ends a shader invocation's loops after 65535 iterations without any error, so the image "
            "differs from a GPU's. Keep loop bounds at or below 65535.";
@@ -51,8 +51,8 @@ class LoopBoundTooLarge : public Rule {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.0f", std::fabs(bound) / step);
       out.add(unit, loop.loc,
-              std::string("loop may run ") + buf + " iterations: llvmpipe silently stops after 65535, so the "
-                  "result differs from a GPU's");
+              std::string("loop may run ") + buf + " iterations: llvmpipe of Mesa 22 (Debian 12) silently stops "
+                  "after 65535, so the result differs from a GPU's there (Mesa 25's does not stop)");
       return true;
     });
   }
