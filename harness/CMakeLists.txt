@@ -3,7 +3,8 @@
 #   sc_cases  YAML case files -> CaseSpec (the only user of yaml-cpp)
 #   sc_lint   glslang-based linter (the only user of glslang)
 #   sc_render Renderer interface, uniform binding, OSMesa (the only user of GL)
-#   sc_image  PNG/EXR I/O and comparison (the only user of OpenImageIO)
+#   sc_image  PNG/EXR I/O and comparison; OpenImageIO only in the module
+#             shadercheck-image.so, loaded on first use (image/image_module.h)
 #   sc_run    running cases: the case runner and the forked worker pool
 #   sc_report console, JSON and JUnit reports
 # Two executables: `shadercheck` (CLI; lints in-process, links no image or GL
@@ -46,8 +47,19 @@ target_compile_definitions(sc_render PRIVATE GL_GLEXT_PROTOTYPES)
 
 add_library(sc_image STATIC
   image/image_io.cpp
+  image/image_module.cpp
   image/compare.cpp)
-target_link_libraries(sc_image PUBLIC sc_core PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(sc_image PUBLIC sc_core PRIVATE ${CMAKE_DL_LIBS})
+# OpenImageIO lives in a module loaded with dlopen on the first image file read or
+# written (image/image_module.h): linked into the engine it cost ~170-230 ms per
+# process start, paid even by runs that never decode an image. Built beside the
+# executables, where image_module.cpp looks for it; whatever links sc_image gets it built.
+add_library(shadercheck-image MODULE image/oiio_module.cpp)
+target_include_directories(shadercheck-image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadercheck-image PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(shadercheck-image PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(sc_image shadercheck-image)
 
 # The result model (CaseResult) of the run layer, apart so that reports and the
 # lint-only front end can use it without linking a renderer or image code.

@@ -6,7 +6,7 @@ target_link_libraries(run_tests PRIVATE sc_run GTest::gtest_main)
 target_compile_definitions(run_tests PRIVATE SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(run_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60)
 
-foreach(dir unit lint accuracy grade)
+foreach(dir unit lint accuracy grade scale)
   add_subdirectory(${dir})
 endforeach()
 

@@ -1,20 +1,15 @@
+// The image layer without OpenImageIO: formats by name, 8-bit quantisation, the
+// difference image; reading and writing files go through the module
+// (image/image_module.h), loaded the first time one is needed.
 #include "image/image_io.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include "image/image_module.h"
 
 namespace sc {
-
 
 ImageFormat image_format_of(const std::string& path) {
   auto dot = path.rfind('.');
@@ -27,142 +22,61 @@ ImageFormat image_format_of(const std::string& path) {
 }
 
 bool read_image(const std::string& path, Image& out, std::string& error) {
-  // A golden comes from a case file, which may come from a stranger: only a
-  // regular file (after links) is read, so a FIFO, /dev/zero or /proc entry
-  // cannot hang or flood the reader.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    error = "cannot read image " + path + ": " + std::strerror(errno);
+  std::string why;
+  const ImageModuleApi* api = image_module(why);
+  if (!api) {
+    error = "cannot read image " + path + ": " + why;
     return false;
   }
-  if (!S_ISREG(st.st_mode)) {
-    error = "cannot read image " + path + ": not a regular file";
-    return false;
-  }
-  // Values go to and from disk as they are: no (un)premultiplying by alpha.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    error = "cannot read image " + path + ": " + OIIO::geterror();
-    return false;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > 4) {
-    error = "unsupported image " + path + " (" + std::to_string(spec.nchannels) + " channels)";
-    return false;
-  }
-  // The header is checked before any pixel is decoded: a 1 MB PNG can claim
-  // 20000x20000 pixels (6 GB as floats).
-  if (static_cast<long long>(spec.width) * spec.height > kMaxImagePixels || spec.depth > 1) {
-    error = "image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-            " pixels, over the limit of " + std::to_string(kMaxImagePixels) + " (4096x4096)";
-    return false;
-  }
-  Image img(spec.width, spec.height, spec.nchannels);
-  bool ok;
-  if (spec.format == OIIO::TypeDesc::UINT8) {
-    // Decoding to bytes and mapping them through OIIO's own byte->float table is
-    // bit-identical to asking OIIO for floats, and about twice as fast.
-    std::vector<unsigned char> bytes(img.pixels.size());
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data());
-    const float* table = quantize_8bit_table();
-    for (size_t i = 0; ok && i < bytes.size(); ++i) img.pixels[i] = table[bytes[i]];
-  } else {
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data());
-  }
-  if (!ok) {
-    error = "cannot decode image " + path + ": " + in->geterror();
-    return false;
-  }
-  out = std::move(img);
-  return true;
+  return api->read_image(path, out, error);
 }
 
-namespace {
+bool write_image(const std::string& path, const Image& img, std::string& error) {
+  if (image_format_of(path) == ImageFormat::unknown) {
+    error = "cannot write " + path + ": use a .png or .exr file name";
+    return false;
+  }
+  std::string why;
+  const ImageModuleApi* api = image_module(why);
+  if (!api) {
+    error = "cannot write " + path + ": " + why;
+    return false;
+  }
+  return api->write_image(path, img, error);
+}
 
-// The float values OIIO gives for 8-bit codes 0..255 when it reads a PNG. Built
-// with OIIO's own conversion so a quantised render is bit-identical to a decoded
-// golden (plain v / 255.0f differs from it in the last bit for some codes).
-const float* byte_to_float_table() {
+// The float values OpenImageIO gives for 8-bit codes 0..255 when it reads a PNG:
+// code * (1.0f / 255) in single precision (its convert_type<uint8_t, float>), so
+// a quantised render is bit-identical to a decoded golden (plain code / 255.0f
+// differs from it in the last bit for some codes). A test checks it against the
+// module's own conversion.
+const float* quantize_8bit_table() {
   static const std::array<float, 256> table = [] {
-    std::array<unsigned char, 256> codes;
     std::array<float, 256> t;
-    for (int i = 0; i < 256; ++i) codes[i] = static_cast<unsigned char>(i);
-    OIIO::convert_pixel_values(OIIO::TypeDesc::UINT8, codes.data(), OIIO::TypeDesc::FLOAT, t.data(), 256);
+    const float scale = 1.0f / 255.0f;
+    for (int i = 0; i < 256; ++i) t[i] = static_cast<float>(i) * scale;
     return t;
   }();
   return table.data();
 }
 
-}  // namespace
-
-const float* quantize_8bit_table() { return byte_to_float_table(); }
-
 Image quantize_8bit(const Image& img) {
-  const float* table = byte_to_float_table();
+  const float* table = quantize_8bit_table();
   Image q(img.width, img.height, img.channels);
   for (size_t i = 0; i < img.pixels.size(); ++i) q.pixels[i] = table[quantize_8bit_code(img.pixels[i])];
   return q;
 }
 
-bool write_image(const std::string& path, const Image& img, std::string& error) {
-  ImageFormat fmt = image_format_of(path);
-  if (fmt == ImageFormat::unknown) {
-    error = "cannot write " + path + ": use a .png or .exr file name";
-    return false;
-  }
-  // The temporary keeps the real extension: OIIO picks the format from it.
-  std::string tmp = path + ".tmp" + std::to_string(::getpid()) + (fmt == ImageFormat::png ? ".png" : ".exr");
-  OIIO::ImageSpec spec(img.width, img.height, img.channels,
-                       fmt == ImageFormat::png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // store colour as rendered, whatever alpha is
-  if (fmt == ImageFormat::exr) {
-    spec.attribute("compression", "zip");
-    // Without an explicit value OIIO stamps the current time into the file.
-    spec.attribute("DateTime", "1970:01:01 00:00:00");
-  }
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out || !out->open(tmp, spec)) {
-    error = "cannot write " + path + ": " + (out ? out->geterror() : OIIO::geterror());
-    return false;
-  }
-  bool ok;
-  if (fmt == ImageFormat::png) {
-    std::vector<unsigned char> bytes(img.pixels.size());
-    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = quantize_8bit_code(img.pixels[i]);
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  } else {
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
-  }
-  ok = out->close() && ok;
-  if (!ok) {
-    error = "cannot write " + path + ": " + out->geterror();
-    std::remove(tmp.c_str());
-    return false;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "cannot write " + path;
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
 Image amplified_difference(const Image& a, const Image& b, float gain) {
-  OIIO::ImageSpec spec(a.width, a.height, a.channels, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf A(spec, const_cast<float*>(a.pixels.data()));
-  OIIO::ImageBuf B(spec, const_cast<float*>(b.pixels.data()));
-  OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
-  diff = OIIO::ImageBufAlgo::mul(diff, gain);
-  diff = OIIO::ImageBufAlgo::clamp(diff, 0.0f, 1.0f);
   Image out(a.width, a.height, a.channels);
-  diff.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out.pixels.data());
+  const size_t n = std::min(a.pixels.size(), b.pixels.size());
+  for (size_t i = 0; i < n; ++i) {
+    float d = std::fabs(a.pixels[i] - b.pixels[i]) * gain;
+    // NaN in either input: shown at full brightness rather than as black.
+    out.pixels[i] = std::isnan(d) ? 1.0f : std::min(std::max(d, 0.0f), 1.0f);
+  }
   if (out.channels == 4)
     for (size_t i = 3; i < out.pixels.size(); i += 4) out.pixels[i] = 1.0f;
-  // NaN in either input: show it at full brightness rather than as black.
-  for (size_t i = 0; i < out.pixels.size(); ++i)
-    if (std::isnan(out.pixels[i])) out.pixels[i] = 1.0f;
   return out;
 }
 

@@ -1,0 +1,25 @@
+# OpenImageIO is loaded only when a run must decode or write an image file: the
+# engine does not link it; a run whose renders match their goldens' digests passes
+# without the module at all; one that must write images says plainly that the module
+# is missing (an error, not a crash); --help and lint never need it.
+source "$SOURCE_DIR/tests/e2e/lib.sh"
+engine="$(dirname "$SHADERCHECK")/shadercheck-engine"
+if ldd "$engine" | grep -i -E 'OpenImageIO|OpenEXR|libpng'; then fail "shadercheck-engine links an image library"; fi
+[ -f "$(dirname "$SHADERCHECK")/shadercheck-image.so" ] || fail "the image module is not beside the engine"
+ldd "$(dirname "$SHADERCHECK")/shadercheck-image.so" | grep -q OpenImageIO || fail "the module does not link OpenImageIO"
+
+# Digests known (the goldens' sidecar): every shipped case passes with no module to load.
+export SHADERCHECK_IMAGE_MODULE="$TMP/no-such-module.so"
+export SHADERCHECK_CACHE_DIR="$TMP/cache"
+expect_status 0 "$SHADERCHECK" run -q "$SOURCE_DIR/cases"
+expect_status 0 "$SHADERCHECK" --help
+expect_status 0 "$SHADERCHECK" run --help
+expect_status 0 "$SHADERCHECK" lint --no-config "$SOURCE_DIR/shaders"
+# Writing needs it: the case reports the missing module by name.
+expect_status 2 "$SHADERCHECK" render "$SOURCE_DIR/cases/specular/specular-highlight.yaml" -o "$TMP/x.png"
+expect_output "image module shadercheck-image.so could not be loaded"
+# With the module: the same render is written.
+unset SHADERCHECK_IMAGE_MODULE
+expect_status 0 "$SHADERCHECK" render "$SOURCE_DIR/cases/specular/specular-highlight.yaml" -o "$TMP/x.png"
+[ -s "$TMP/x.png" ] || fail "no image written"
+echo ok
