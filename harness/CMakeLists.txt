@@ -19,7 +19,8 @@ add_library(sc_core STATIC
   core/digest.cpp
   core/verdict.cpp
   core/requirement.cpp
-  core/file_walk.cpp)
+  core/file_walk.cpp
+  core/shard.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC

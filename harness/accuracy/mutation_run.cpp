@@ -1,5 +1,7 @@
 #include "accuracy/mutation_run.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <chrono>
@@ -79,11 +81,20 @@ std::vector<std::pair<std::string, Mutant>> suite_mutants(const std::vector<Case
   return out;
 }
 
+std::string mutant_shard_key(const std::string& shader, const Mutant& m) {
+  return fs::path(shader).filename().string() + ":" + std::to_string(m.line) + ":" + std::to_string(m.column) + ":" +
+         m.op + ":" + m.after;
+}
+
 MutationReport run_mutation(const std::vector<CaseSpec>& specs, const MutationOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
   MutationReport report;
   auto mutants = suite_mutants(specs, options.only, report.problems);
   if (has_errors(report.problems)) return report;
+  if (options.shard.active())
+    mutants.erase(std::remove_if(mutants.begin(), mutants.end(),
+                                 [&](const auto& sm) { return !shard_owns(options.shard, mutant_shard_key(sm.first, sm.second)); }),
+                  mutants.end());
 
   // One file per mutant, so workers read, cache and compile it like any shader.
   std::error_code ec;

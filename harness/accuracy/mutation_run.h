@@ -12,6 +12,7 @@
 #include "accuracy/mutator.h"
 #include "cases/case_spec.h"
 #include "core/diagnostic.h"
+#include "core/shard.h"
 #include "run/worker_pool.h"
 #include "run/worker_setup.h"
 
@@ -42,7 +43,11 @@ struct MutationOptions {
   PoolOptions pool;
   WorkerSetup setup;  // the workers' renderer (driver) and limits
   std::vector<std::string> only;  // limit to these shader files (file names or paths); empty = all
+  Shard shard;                    // run only the mutants this shard owns (mutant_shard_key)
 };
+
+// A mutant's shard key: the shader's file name, the edit's position, operator and new text.
+std::string mutant_shard_key(const std::string& shader, const Mutant& m);
 
 // The mutants of each shader the specs use: (shader path, mutant), in path order.
 std::vector<std::pair<std::string, Mutant>> suite_mutants(const std::vector<CaseSpec>& specs,

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/renderer_option.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 #include "report/console.h"
@@ -35,6 +36,7 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
   app.add_option("--junit", cli.junit_path, "write a JUnit XML report to FILE");
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
   add_renderer_option(app, o.setup.renderer);
+  add_shard_option(app, cli.shard);
   o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   app.add_option("--memory-limit", o.setup.memory_limit_mb,
                  "address-space limit per worker in MiB (default " + std::to_string(kDefaultWorkerMemoryMb) +
@@ -99,6 +101,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   // Ctrl-C or SIGTERM mid-batch: the workers are stopped, the reports are written
   // for what finished (the rest `interrupted`), and the exit status is 130.
   InterruptScope interrupts;
+  if (!resolve_shard_option(command, cli.shard, cli.options.shard, std::cerr)) return to_int(ExitStatus::usage);
   cli.options.run.cache_dir = GoldenDigests::default_dir();
   std::set<std::string> seen;
   BatchResult batch = run_batch(cli.options, [&](const CaseResult& r, int done, int total) {
@@ -114,10 +117,20 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
     for (const auto& f : refresh_digest_sidecars(batch.goldens)) std::cout << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);
+  if (cli.options.shard.active())
+    std::cout << "shard " << cli.options.shard.text() << ": " << batch.results.size() << " of "
+              << batch.unsharded_total << " case files\n";
   print_summary(std::cout, batch.results, summary);
   bool report_failed = false;
   std::string why;
-  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, run_report_json(batch.results, summary), &why)) {
+  const Shard& shard = cli.options.shard;
+  // A shard's report also says where each of its cases goes among all of them, for `shadercheck merge`.
+  const std::string json_text =
+      shard.active() ? shard_report_json(batch.results, summary,
+                                         ShardReportInfo{shard.index + 1, shard.count, batch.unsharded_total,
+                                                         batch.positions})
+                     : run_report_json(batch.results, summary);
+  if (!cli.json_path.empty() && !write_file_atomic(cli.json_path, json_text, &why)) {
     std::cerr << cli.json_path << ": error: cannot write the JSON report: " << why << "\n";
     report_failed = true;
   }
@@ -125,6 +138,11 @@ int run_batch_cli(BatchCli& cli, const char* command) {
       !write_file_atomic(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), &why)) {
     std::cerr << cli.junit_path << ": error: cannot write the JUnit report: " << why << "\n";
     report_failed = true;
+  }
+  if (batch.results.empty() && shard.active() && batch.unsharded_total > 0) {
+    // A small suite over many shards: this one owns none of the cases, which is not an error.
+    std::cout << "shard " << shard.text() << " owns none of the " << batch.unsharded_total << " cases\n";
+    return to_int(ExitStatus::ok);
   }
   if (batch.results.empty()) {
     std::cerr << "shadercheck " << command << ": error: no cases found\n";

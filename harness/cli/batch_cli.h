@@ -16,6 +16,7 @@ struct BatchCli {
   bool list_written = false;  // bless: name every golden written
   bool refresh_digests = false;  // bless: rewrite the goldens' digest sidecars afterwards
   std::string cross_check;       // run: re-render every case on this Gallium driver and compare verdicts
+  std::string shard;             // --shard K/N as given ("" = from the environment, or none)
 };
 
 // Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, -q.

@@ -7,6 +7,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "grade/grade_run.h"
 
@@ -48,12 +49,19 @@ int cmd_grade(int argc, char** argv) {
   app.add_flag("--progress", bar, "always draw the progress bar");
   app.add_flag("--no-progress", plain, "one plain line per finished job, even on a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print only problems and the final line");
+  std::string shard;
+  add_shard_option(app, shard);
   app.footer(
       "Exit status: 0 graded (whatever the students scored); 2 usage error, invalid assignment, missing\n"
       "golden, or outputs that could not be written.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   o.lint = !no_lint;
+  if (!resolve_shard_option("grade", shard, o.shard, std::cerr)) return to_int(ExitStatus::usage);
+  if (o.shard.active() && o.gradescope) {
+    std::cerr << "shadercheck grade: error: --gradescope grades one submission: it cannot be sharded\n";
+    return to_int(ExitStatus::usage);
+  }
   o.progress = bar ? 1 : plain ? 0 : -1;
   if (!o.gradescope && o.submissions.empty()) {
     std::cerr << "shadercheck grade: error: --submissions DIR is required (or --gradescope)\n";

@@ -10,6 +10,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 #include "run/batch.h"
@@ -70,12 +71,16 @@ int cmd_mutate(int argc, char** argv) {
   app.add_option("--json", json_path, "write every mutant and its status to FILE");
   app.add_flag("--list", list, "list the mutants without running them");
   app.add_flag("-v,--verbose", verbose, "also list killed and invalid mutants");
+  std::string shard_text;
+  add_shard_option(app, shard_text);
   app.footer("A mutant is killed when some case does not pass; unobservable when every case renders it identically\n"
              "to the reference shaders after 8-bit quantisation (not counted); invalid when it does not compile.\n"
              "Exit status: 0 score >= --min-score and the reference shaders pass every case; 1 otherwise;\n"
              "2 usage or case-file error.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
+  Shard shard;
+  if (!resolve_shard_option("mutate", shard_text, shard, std::cerr)) return to_int(ExitStatus::usage);
 
   std::vector<CaseResult> failed;
   Diagnostics problems;
@@ -92,6 +97,7 @@ int cmd_mutate(int argc, char** argv) {
   if (list) {
     Diagnostics p;
     for (const auto& [shader, m] : suite_mutants(specs, only, p))
+      if (shard_owns(shard, mutant_shard_key(shader, m)))
       std::cout << shader << ":" << m.line << ":" << m.column << ": [" << m.op << "] `" << one_line(m.before)
                 << "` -> `" << one_line(m.after) << "`\n";
     for (const auto& d : p) std::cerr << format(d) << "\n";
@@ -102,6 +108,7 @@ int cmd_mutate(int argc, char** argv) {
   options.setup.renderer.driver = driver;
   options.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   options.only = only;
+  options.shard = shard;
   MutationReport r = run_mutation(specs, options);
   for (const auto& d : r.problems) std::cerr << format(d) << "\n";
   if (has_errors(r.problems)) return to_int(ExitStatus::usage);
@@ -123,6 +130,7 @@ int cmd_mutate(int argc, char** argv) {
     if (!m.hint.empty()) std::cout << "    hint: " << m.hint << "\n";
   }
   for (const auto& f : r.reference_failures) std::cout << "REFERENCE FAILS: " << f << "\n";
+  if (shard.active()) std::cout << "\nshard " << shard.text() << " of the mutants";
   std::cout << "\n" << r.mutants.size() << " mutants of " << specs.size() << " cases: " << r.killed << " killed, "
             << r.survived << " survived, " << r.unobservable << " unobservable by these scenes, " << r.invalid
             << " invalid (do not compile)\n";

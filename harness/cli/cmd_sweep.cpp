@@ -8,6 +8,7 @@
 #include "cli/validators.h"
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 
@@ -38,10 +39,27 @@ int cmd_sweep(int argc, char** argv) {
       ->check(finite_range(0.05, 86400.0));
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
   app.add_flag("-q,--quiet", quiet, "no progress on standard error");
+  std::string shard_text;
+  add_shard_option(app, shard_text)->description(
+      "measure only the image sizes shard K of N owns (key: the size); the shards' CSV rows together are the "
+      "whole sweep's. Default: Bazel's or a Slurm array's variables; --shard 1/1 ignores them");
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
+  Shard shard;
+  if (!resolve_shard_option("sweep", shard_text, shard, std::cerr)) return to_int(ExitStatus::usage);
+  if (shard.active()) {
+    std::vector<int> mine;
+    for (int size : o.sizes)
+      if (shard_owns(shard, "size:" + std::to_string(size))) mine.push_back(size);
+    if (mine.empty()) {
+      std::cerr << "shadercheck sweep: shard " << shard.text() << " owns none of the " << o.sizes.size()
+                << " sizes\n";
+      return to_int(ExitStatus::ok);
+    }
+    o.sizes = mine;
+  }
   if (!comparators.empty()) {
     o.comparators.clear();
     for (const std::string& c : comparators) {

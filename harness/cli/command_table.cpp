@@ -19,6 +19,7 @@ const CommandInfo kCommands[] = {
      cmd_verify_golden},
     {"mutate", "mutation score of a case suite: mutants of its reference shaders", Binary::engine, cmd_mutate},
     {"sweep", "speed against accuracy over image sizes and comparators", Binary::engine, cmd_sweep},
+    {"merge", "combine the outputs of sharded runs (--shard K/N) into one run's", Binary::engine, cmd_merge},
 };
 const int kCommandCount = sizeof(kCommands) / sizeof(kCommands[0]);
 

@@ -45,5 +45,6 @@ inline constexpr const char* kVersion = "0.2.0";
 [[gnu::weak]] int cmd_verify_golden(int argc, char** argv);
 [[gnu::weak]] int cmd_mutate(int argc, char** argv);
 [[gnu::weak]] int cmd_sweep(int argc, char** argv);
+[[gnu::weak]] int cmd_merge(int argc, char** argv);
 
 }  // namespace sc

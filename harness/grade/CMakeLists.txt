@@ -27,5 +27,6 @@ add_library(sc_report_grade STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/../report/student_report.cpp)
 target_link_libraries(sc_report_grade PUBLIC sc_core sc_result sc_cases sc_report PRIVATE nlohmann_json::nlohmann_json)
 
-target_sources(shadercheck-engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/cmd_grade.cpp)
+target_sources(shadercheck-engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/cmd_grade.cpp
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/../cli/cmd_merge.cpp)
 target_link_libraries(shadercheck-engine PRIVATE sc_grade)

@@ -8,9 +8,13 @@
 #include <cstring>
 
 #include <algorithm>
+#include <set>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "core/exit_status.h"
 #include "core/text_util.h"
@@ -20,6 +24,7 @@
 #include "report/grade_report.h"
 #include "grade/progress.h"
 #include "grade/submission.h"
+#include "report/result_json.h"
 #include "run/interrupt.h"
 #include "run/worker_pool.h"
 #include "run/worker_setup.h"
@@ -34,6 +39,47 @@ bool is_inside(const fs::path& child, const fs::path& parent) {
   fs::path c = fs::weakly_canonical(child, ec), p = fs::weakly_canonical(parent, ec);
   auto [pe, ce] = std::mismatch(p.begin(), p.end(), c.begin(), c.end());
   return pe == p.end();
+}
+
+// Every occurrence of `from` in `text` replaced by `to`.
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  if (from.empty()) return text;
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// A shard's result as the merged run holds it: paths into the shard's folder
+// (its images, its working copies) point into the merged folder instead.
+CaseResult rehome(const CaseResult& r, const std::string& shard_dir, const std::string& out_dir) {
+  std::string json = case_result_to_json(r);
+  const std::string from = (fs::path(shard_dir) / "").string(), to = (fs::path(out_dir) / "").string();
+  json = replace_all(json, from, to);
+  CaseResult back;
+  std::string why;
+  return case_result_from_json(json, back, why) ? back : r;
+}
+
+// The images a shard wrote (students/*/images, expected/), copied into the merged folder.
+bool copy_images(const fs::path& shard, const fs::path& out, std::string& error) {
+  std::error_code ec;
+  for (const fs::path& sub : {shard / "expected", shard / "students"}) {
+    if (!fs::exists(sub, ec)) continue;
+    for (fs::recursive_directory_iterator it(sub, ec), end; !ec && it != end; it.increment(ec)) {
+      if (!it->is_regular_file(ec)) continue;
+      const std::string name = it->path().filename().string();
+      if (name == "report.md" || name == "report.html") continue;  // rebuilt
+      fs::path to = out / fs::relative(it->path(), shard, ec);
+      fs::create_directories(to.parent_path(), ec);
+      fs::copy_file(it->path(), to, fs::copy_options::overwrite_existing, ec);
+      if (ec) break;
+    }
+    if (ec) {
+      error = sub.string() + ": " + ec.message();
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -114,11 +160,34 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
 
   Diagnostics problems;
   std::vector<Submission> subs;
+  const bool sharded = opt.shard.active() && !opt.gradescope;
   if (opt.gradescope) subs.push_back(load_submission(sub_root, "submission", "submission", a, work_dir));
+  else if (sharded)
+    subs = load_submissions(sub_root, a, work_dir, problems,
+                            [&](const std::string& name) { return shard_owns(opt.shard, name); });
   else subs = load_submissions(sub_root, a, work_dir, problems);
   for (const Diagnostic& d : problems) err << format(d) << "\n";
   if (has_errors(problems)) return to_int(ExitStatus::usage);
-  if (subs.empty()) {
+  if (sharded) {
+    // What this shard graded, for `shadercheck merge --grades` (absolute paths: the
+    // merge may run from another folder).
+    nlohmann::json m;
+    m["assignment"] = fs::absolute(opt.assignment, ec).lexically_normal().string();
+    m["submissions"] = fs::absolute(sub_root, ec).lexically_normal().string();
+    m["shard"] = {{"index", opt.shard.index + 1}, {"count", opt.shard.count}};
+    m["reference"] = opt.reference;
+    m["lint"] = opt.lint;
+    m["timeout_s"] = opt.timeout_s;
+    m["students"] = subs.size();
+    std::string e;
+    if (!write_file_atomic((outp / kShardManifest).string(), m.dump(1) + "\n", &e)) {
+      err << format(make_error((outp / kShardManifest).string(), 0, 0, "grade-io", "cannot write: " + e)) << "\n";
+      return to_int(ExitStatus::usage);
+    }
+    out << "shard " << opt.shard.text() << ": " << subs.size() << " submission" << (subs.size() == 1 ? "" : "s")
+        << "\n";
+  }
+  if (subs.empty() && !sharded) {
     err << format(make_error(sub_root, 0, 0, "usage", "no submissions found (one folder or .zip per student)")) << "\n";
     return to_int(ExitStatus::usage);
   }
@@ -134,9 +203,40 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     err << format(make_error(journal_path, 0, 0, "usage", "cannot open the journal: " + why)) << "\n";
     return to_int(ExitStatus::usage);
   }
+  if (!opt.merge_from.empty()) {
+    // Merge: every job's result comes from a shard's journal; nothing is graded here.
+    std::set<std::string> wanted;
+    for (const Job& j : jobs) wanted.insert(j.key);
+    for (const std::string& dir : opt.merge_from) {
+      std::map<std::string, JournalEntry> entries;
+      int dropped = 0;
+      const std::string path = (fs::path(dir) / "journal.jsonl").string();
+      if (!Journal::read(path, entries, dropped, why)) {
+        err << format(make_error(path, 0, 0, "usage", "cannot read the shard's journal: " + why)) << "\n";
+        return to_int(ExitStatus::usage);
+      }
+      for (const auto& [key, e] : entries) {
+        if (!wanted.count(key)) continue;  // a student or case that is no longer in the class
+        if (!journal.append(key, e.hash, rehome(e.result, dir, out_dir), why)) {
+          err << format(make_error(journal_path, 0, 0, "grade-io", "cannot append to the journal: " + why)) << "\n";
+          return to_int(ExitStatus::usage);
+        }
+      }
+      if (!copy_images(dir, outp, why)) {
+        err << format(make_error(dir, 0, 0, "grade-io", "cannot copy the shard's images: " + why)) << "\n";
+        return to_int(ExitStatus::usage);
+      }
+    }
+  }
   std::vector<size_t> todo;
   for (size_t i = 0; i < jobs.size(); ++i)
     if (!journal.find(jobs[i].key, jobs[i].hash)) todo.push_back(i);
+  if (!opt.merge_from.empty() && !todo.empty()) {
+    err << "shadercheck merge: error: " << todo.size() << " of " << jobs.size()
+        << " jobs have no result in the shards' journals (first: " << jobs[todo.front()].key
+        << "): a shard is missing, did not finish, or graded other files; run it again and merge again\n";
+    return to_int(ExitStatus::usage);
+  }
 
   std::vector<JobSpec> specs(todo.size());
   for (size_t k = 0; k < todo.size(); ++k) {
@@ -206,8 +306,9 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
 
   // Everything below is rebuilt from the journal alone.
   GradeBook book = collect(a, subs, jobs, journal, timeout, outp);
-  book.jobs_run = static_cast<int>(todo.size());
-  book.jobs_resumed = static_cast<int>(jobs.size() - todo.size());
+  // A merge reports the shards' jobs as run, as one run over the class would.
+  book.jobs_run = static_cast<int>(opt.merge_from.empty() ? todo.size() : jobs.size());
+  book.jobs_resumed = static_cast<int>(opt.merge_from.empty() ? jobs.size() - todo.size() : 0);
   book.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   // Outputs, each written whole through a temporary file and rename.
@@ -254,6 +355,75 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
     return to_int(ExitStatus::interrupted);
   }
   return to_int(write_failed || journal_failed ? ExitStatus::usage : ExitStatus::ok);
+}
+
+int merge_grades(const std::string& out_dir, const std::vector<std::string>& shard_dirs, std::ostream& out,
+                 std::ostream& err) {
+  GradeOptions o;
+  int count = 0;
+  std::map<int, std::string> by_index;
+  for (const std::string& dir : shard_dirs) {
+    const std::string path = (fs::path(dir) / kShardManifest).string();
+    std::string text, why;
+    nlohmann::json m;
+    if (!read_text_file(path, text, &why)) {
+      err << format(make_error(path, 0, 0, "usage",
+                               "not the output folder of a sharded `shadercheck grade --shard K/N`: " + why))
+          << "\n";
+      return to_int(ExitStatus::usage);
+    }
+    GradeOptions here;
+    int index = 0, n = 0;
+    try {
+      m = nlohmann::json::parse(text);
+      here.assignment = m.at("assignment");
+      here.submissions = m.at("submissions");
+      index = m.at("shard").at("index");
+      n = m.at("shard").at("count");
+      here.reference = m.at("reference");
+      here.lint = m.at("lint");
+      here.timeout_s = m.at("timeout_s");
+    } catch (const std::exception& e) {
+      err << format(make_error(path, 0, 0, "usage", std::string("unreadable shard manifest: ") + e.what())) << "\n";
+      return to_int(ExitStatus::usage);
+    }
+    if (by_index.empty()) {
+      o = here;
+      count = n;
+    } else if (here.assignment != o.assignment || here.submissions != o.submissions || n != count ||
+               here.reference != o.reference || here.lint != o.lint || here.timeout_s != o.timeout_s) {
+      err << format(make_error(path, 0, 0, "usage",
+                               "this shard graded another run than " + by_index.begin()->second +
+                                   " (assignment, submissions, shard count or options differ)"))
+          << "\n";
+      return to_int(ExitStatus::usage);
+    }
+    if (!by_index.emplace(index, dir).second) {
+      err << format(make_error(path, 0, 0, "usage",
+                               "shard " + std::to_string(index) + "/" + std::to_string(n) + " is given twice (also " +
+                                   by_index[index] + ")"))
+          << "\n";
+      return to_int(ExitStatus::usage);
+    }
+  }
+  if (by_index.empty()) {
+    err << "shadercheck merge: error: no shard folders given\n";
+    return to_int(ExitStatus::usage);
+  }
+  std::string missing;
+  for (int k = 1; k <= count; ++k)
+    if (!by_index.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+  if (!missing.empty()) {
+    err << "shadercheck merge: error: shard" << (missing.find(',') == std::string::npos ? " " : "s ") << missing
+        << " missing: every shard's output folder is needed\n";
+    return to_int(ExitStatus::usage);
+  }
+  o.out = out_dir;
+  o.fresh = true;  // the merged journal is made from the shards' only
+  o.progress = 0;
+  o.quiet = true;
+  for (const auto& [k, dir] : by_index) o.merge_from.push_back(dir);
+  return run_grade(o, out, err);
 }
 
 }  // namespace sc::grade

@@ -5,6 +5,9 @@
 #include <ostream>
 #include <string>
 
+#include <vector>
+
+#include "core/shard.h"
 #include "render/renderer.h"
 
 namespace sc::grade {
@@ -25,7 +28,23 @@ struct GradeOptions {
   bool quiet = false;
   int progress = -1;           // -1 auto (a terminal), 0 plain lines, 1 bar
   RendererConfig renderer;
+  // Grade only the students this shard owns (key: the submission's folder or zip
+  // name); the output folder then also gets shard.json, which `merge --grades` reads.
+  Shard shard;
+  // `shadercheck merge --grades`: grade nothing; take every job's result from these
+  // shard output folders' journals (and their images), then write the outputs as
+  // one run over the whole class would.
+  std::vector<std::string> merge_from;
 };
+
+// The file a sharded grade writes into its output folder: what it graded, so that
+// merge can load the same assignment and class.
+inline constexpr const char* kShardManifest = "shard.json";
+
+// `shadercheck merge --grades OUT SHARD_DIR...`: reads the shards' manifests, checks
+// that they are the N shards of one run, and rebuilds every output in OUT.
+int merge_grades(const std::string& out_dir, const std::vector<std::string>& shard_dirs, std::ostream& out,
+                 std::ostream& err);
 
 // RLIMIT_AS per worker. It counts virtual memory: a forked worker inherits the
 // parent's mappings and llvmpipe adds threads and JIT code. Measured peak of a

@@ -29,14 +29,18 @@ bool Journal::sync(std::string& error) {
   return true;
 }
 
-bool Journal::open(const std::string& path, std::string& error) {
-  std::string text;
-  read_text_file(path, text);  // absent is fine: a fresh run
+namespace {
+
+constexpr size_t kMaxJournalBytes = size_t{16} << 30;
+
+// The entries of a journal's text; returns the length of its whole lines.
+size_t parse_journal(const std::string& text, std::map<std::string, JournalEntry>& entries, int& loaded,
+                     int& dropped) {
   // Only whole lines count: a line without its newline was being written when
-  // the run died. Cut it off so the next append starts on a line of its own.
+  // the run died. The caller cuts it off so the next append starts on a line of its own.
   size_t keep = text.rfind('\n');
   keep = keep == std::string::npos ? 0 : keep + 1;
-  if (keep < text.size()) ++dropped_;
+  if (keep < text.size()) ++dropped;
   size_t start = 0;
   while (start < keep) {
     size_t end = text.find('\n', start);
@@ -49,16 +53,36 @@ bool Journal::open(const std::string& path, std::string& error) {
       e.hash = std::stoull(j.at("hash").get<std::string>(), nullptr, 16);
       std::string why;
       if (!case_result_from_json(j.at("result").dump(), e.result, why)) {
-        ++dropped_;
+        ++dropped;
         continue;
       }
       // A later line for the same key (a job graded again after its input changed) wins.
-      entries_[j.at("key").get<std::string>()] = std::move(e);
-      ++loaded_;
+      entries[j.at("key").get<std::string>()] = std::move(e);
+      ++loaded;
     } catch (const std::exception&) {
-      ++dropped_;
+      ++dropped;
     }
   }
+  return keep;
+}
+
+}  // namespace
+
+bool Journal::read(const std::string& path, std::map<std::string, JournalEntry>& entries, int& dropped,
+                   std::string& error) {
+  std::string text;
+  if (!read_text_file(path, text, &error, kMaxJournalBytes)) return false;
+  int loaded = 0;
+  parse_journal(text, entries, loaded, dropped);
+  return true;
+}
+
+bool Journal::open(const std::string& path, std::string& error) {
+  std::string text;
+  // Absent is fine: a fresh run. No 64 MiB input cap here: a 2000-student class
+  // writes ~50 MB of journal, and a journal read short would be truncated below.
+  read_text_file(path, text, nullptr, kMaxJournalBytes);
+  const size_t keep = parse_journal(text, entries_, loaded_, dropped_);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0 || ::ftruncate(fd_, static_cast<off_t>(keep)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
     error = std::strerror(errno);

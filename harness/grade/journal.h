@@ -30,6 +30,10 @@ class Journal {
   // Appends one line (fsync'd within 200 ms); the entry is also kept in memory.
   bool append(const std::string& key, uint64_t hash, const CaseResult& r, std::string& error);
   bool sync(std::string& error);  // fsync now
+  // Reads another journal's whole lines without opening it for writing (merge of
+  // shards): the entries, and how many lines were unreadable.
+  static bool read(const std::string& path, std::map<std::string, JournalEntry>& entries, int& dropped,
+                   std::string& error);
   const std::map<std::string, JournalEntry>& entries() const { return entries_; }
   int loaded() const { return loaded_; }
   int dropped() const { return dropped_; }  // unreadable lines ignored (a torn tail)

@@ -269,7 +269,8 @@ Submission load_submission(const std::string& path, const std::string& name, con
 }
 
 std::vector<Submission> load_submissions(const std::string& dir, const Assignment& a, const std::string& work_dir,
-                                         Diagnostics& problems) {
+                                         Diagnostics& problems,
+                                         const std::function<bool(const std::string& name)>& keep) {
   std::vector<fs::path> entries;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -296,6 +297,7 @@ std::vector<Submission> load_submissions(const std::string& dir, const Assignmen
     // alice/ and alice.zip, or two names that clean to the same id, stay apart.
     for (int k = 2; ids.count(id); ++k) id = safe_file_stem(name, "student") + "-" + std::to_string(k);
     ids.insert(id);
+    if (keep && !keep(name)) continue;
     subs.push_back(load_submission(p.string(), name, id, a, work_dir));
   }
   return subs;

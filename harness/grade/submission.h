@@ -5,6 +5,7 @@
 // compile and lint. Problems become the student's diagnostics, never the batch's.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,11 @@ Submission load_submission(const std::string& path, const std::string& name, con
 
 // Every folder and .zip directly inside `dir`, sorted by name, loaded. Other
 // entries are reported in `problems` (as warnings) and skipped.
+// With `keep`, only the entries whose name it accepts are loaded (a shard's
+// students); ids are still given over every entry, so they match an unsharded run.
 std::vector<Submission> load_submissions(const std::string& dir, const Assignment& a, const std::string& work_dir,
-                                         Diagnostics& problems);
+                                         Diagnostics& problems,
+                                         const std::function<bool(const std::string& name)>& keep = nullptr);
 
 // Helpers, exposed for tests.
 bool matches_pattern(const std::string& pattern, const std::string& file_name);  // "a|b", case-insensitive

@@ -94,7 +94,9 @@ bool case_result_from_json(const std::string& text, CaseResult& out, std::string
   }
 }
 
-std::string run_report_json(const std::vector<CaseResult>& results, const Summary& s) {
+namespace {
+
+json report_object(const std::vector<CaseResult>& results, const Summary& s) {
   json j;
   j["cases"] = json::array();
   for (const auto& r : results) j["cases"].push_back(to_json(r));
@@ -106,7 +108,51 @@ std::string run_report_json(const std::vector<CaseResult>& results, const Summar
                   {"verdicts", counts},
                   {"interrupted", s.interrupted},
                   {"time_ms", s.time_ms}};
+  return j;
+}
+
+}  // namespace
+
+std::string run_report_json(const std::vector<CaseResult>& results, const Summary& s) {
+  return dump_json(report_object(results, s));
+}
+
+std::string shard_report_json(const std::vector<CaseResult>& results, const Summary& s, const ShardReportInfo& shard) {
+  json j = report_object(results, s);
+  j["shard"] = {{"index", shard.index}, {"count", shard.count}, {"found", shard.found}, {"positions", shard.positions}};
   return dump_json(j);
+}
+
+bool read_run_report(const std::string& text, RunReport& out, std::string& error) {
+  try {
+    json j = json::parse(text);
+    RunReport r;
+    for (const json& c : j.at("cases")) {
+      CaseResult cr;
+      if (!case_result_from_json(c.dump(), cr, error)) return false;
+      r.cases.push_back(std::move(cr));
+    }
+    const json& s = j.at("summary");
+    r.time_ms = s.value("time_ms", 0.0);
+    r.interrupted = s.value("interrupted", false);
+    if (j.contains("shard")) {
+      const json& sh = j["shard"];
+      r.has_shard = true;
+      r.shard.index = sh.at("index");
+      r.shard.count = sh.at("count");
+      r.shard.found = sh.at("found");
+      r.shard.positions = sh.at("positions").get<std::vector<size_t>>();
+      if (r.shard.positions.size() != r.cases.size()) {
+        error = "its shard positions do not match its cases";
+        return false;
+      }
+    }
+    out = std::move(r);
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
 }
 
 }  // namespace sc

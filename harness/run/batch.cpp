@@ -9,17 +9,17 @@
 
 #include "cases/case_loader.h"
 #include "core/text_util.h"
+#include "image/image_module.h"
+#include "run/golden_digests.h"
 #include "lint/lint.h"
 
 namespace fs = std::filesystem;
 
 namespace sc {
-namespace {
 
 // Lint findings for each spec, one lint per distinct pair. The compiler's own
 // messages are left out: the renderer's compiler reports those for the case.
-std::vector<Diagnostics> lint_specs(const std::vector<CaseSpec>& specs) {
-  lint::Linter linter;
+std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<CaseSpec>& specs) {
   std::map<std::pair<std::string, std::string>, Diagnostics> by_pair;
   std::vector<Diagnostics> out(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
@@ -39,13 +39,51 @@ std::vector<Diagnostics> lint_specs(const std::vector<CaseSpec>& specs) {
   return out;
 }
 
-}  // namespace
+bool batch_needs_image_files(const BatchOptions& options, const std::vector<CaseSpec>& specs) {
+  if (options.run.mode != RunMode::check || !options.run.out_dir.empty()) return true;  // writes images
+  // A golden whose digest is not known must be decoded. Its digest is known from the
+  // sidecar beside it or the cache; a render that differs from a known golden still
+  // needs the decode, but that is one worker's cost, and only on a failure.
+  GoldenDigests digests(options.run.cache_dir);
+  for (const CaseSpec& s : specs) {
+    std::vector<std::string> paths{s.golden};
+    for (const AlternateGolden& a : s.alternates) paths.push_back(a.path);
+    for (const std::string& path : paths) {
+      Digest key;
+      GoldenFacts facts;
+      if (!path.empty() && (!digests.file_key(path, key) || !digests.lookup(key, path, facts))) return true;
+    }
+  }
+  return false;
+}
+
+std::string case_shard_key(const std::string& file, const std::string& root) {
+  std::error_code ec;
+  if (fs::is_directory(root, ec)) {
+    fs::path rel = fs::path(file).lexically_normal().lexically_relative(fs::path(root).lexically_normal());
+    if (!rel.empty()) return rel.generic_string();
+  }
+  return fs::path(file).filename().generic_string();
+}
 
 std::vector<CaseSpec> load_cases(const std::vector<std::string>& paths, std::vector<CaseResult>& failed,
-                                 Diagnostics& problems, std::vector<size_t>* order) {
+                                 Diagnostics& problems, std::vector<size_t>* order, const Shard* shard,
+                                 std::vector<size_t>* positions, size_t* found) {
   std::vector<CaseSpec> specs;
   std::vector<size_t> spec_pos, failed_pos;
-  std::vector<std::string> files = find_case_files(paths, problems);
+  // Found folder by folder, so each file's shard key is relative to its own folder argument.
+  std::vector<std::string> files;
+  std::vector<size_t> global;
+  size_t seen = 0;
+  for (const std::string& p : paths) {
+    for (std::string& f : find_case_files({p}, problems)) {
+      const size_t at = seen++;
+      if (shard && !shard_owns(*shard, case_shard_key(f, p))) continue;
+      files.push_back(std::move(f));
+      global.push_back(at);
+    }
+  }
+  if (found) *found = seen;
   for (size_t k = 0; k < files.size(); ++k) {
     const std::string& file = files[k];
     CaseLoad load = load_case_file(file);
@@ -67,6 +105,11 @@ std::vector<CaseSpec> load_cases(const std::vector<std::string>& paths, std::vec
     *order = spec_pos;
     order->insert(order->end(), failed_pos.begin(), failed_pos.end());
   }
+  if (positions) {
+    positions->clear();
+    for (size_t k : spec_pos) positions->push_back(global[k]);
+    for (size_t k : failed_pos) positions->push_back(global[k]);
+  }
   return specs;
 }
 
@@ -74,8 +117,10 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   auto t0 = std::chrono::steady_clock::now();
   BatchResult out;
   std::vector<CaseResult> failed;
-  std::vector<size_t> order;
-  std::vector<CaseSpec> specs = load_cases(options.paths, failed, out.problems, &order);
+  std::vector<size_t> order, positions;
+  std::vector<CaseSpec> specs = load_cases(options.paths, failed, out.problems, &order,
+                                           options.shard.active() ? &options.shard : nullptr, &positions,
+                                           &out.unsharded_total);
 
   for (const std::string* p : {&options.vertex_override, &options.fragment_override}) {
     std::error_code ec;
@@ -104,6 +149,13 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   }
   PoolOptions pool = options.pool;
   pool.worker_setup = worker_setup_hook(setup);
+  // Load the image module (OpenImageIO) here, once, when some worker will need it:
+  // forked workers then inherit it instead of each paying its loading. A run whose
+  // renders can all be checked by their goldens' digests never loads it at all.
+  if (!specs.empty() && batch_needs_image_files(options, specs)) {
+    std::string ignored;  // a module that cannot be loaded is reported by the case that needs it
+    image_module(ignored);
+  }
   const std::vector<std::string> stems = output_stems(specs);
   // Each worker builds its renderer on its first job, after the fork: GL drivers
   // start threads, and threads do not survive fork.
@@ -135,8 +187,15 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
     r.file = specs[i].file;
     return r;
   };
-  std::vector<Diagnostics> lint_findings =
-      options.lint ? lint_specs(specs) : std::vector<Diagnostics>(specs.size());
+  // The lint runs here while the workers draw their first cases (~20 ms of glslang
+  // start-up that a one-case run would otherwise wait for); their results are
+  // collected only after it.
+  std::vector<Diagnostics> lint_findings(specs.size());
+  if (options.lint)
+    pool.while_first_jobs_run = [&] {
+      lint::Linter linter;
+      lint_findings = lint_specs(linter, specs);
+    };
   std::vector<CaseResult> results(specs.size());
   PoolRun ran = run_pool(specs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     results[i] = std::move(r);
@@ -149,6 +208,10 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   results.insert(results.end(), failed.begin(), failed.end());
   out.results.resize(results.size());
   for (size_t k = 0; k < results.size(); ++k) out.results[order[k]] = std::move(results[k]);
+  if (options.shard.active()) {
+    out.positions.resize(positions.size());
+    for (size_t k = 0; k < positions.size(); ++k) out.positions[order[k]] = positions[k];
+  }
   out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -133,12 +133,17 @@ bool read_all(int fd, void* data, size_t n) {
   return true;
 }
 
-// The worker's loop: read a job index, run it, send the result length-prefixed.
-[[noreturn]] void worker_main(int in_fd, int out_fd, const JobFn& job) {
+// The worker's loop: read a job (index, payload length, payload), run it, send
+// the result length-prefixed.
+[[noreturn]] void worker_main(int in_fd, int out_fd, const PayloadJobFn& job) {
+  std::string payload;
   for (;;) {
-    uint64_t index = 0;
-    if (!read_all(in_fd, &index, sizeof(index))) break;  // parent closed the pipe: done
-    std::string msg = encode_result(job(static_cast<size_t>(index)));
+    uint64_t head[2] = {0, 0};
+    if (!read_all(in_fd, head, sizeof(head))) break;  // parent closed the pipe: done
+    if (head[1] > (1ull << 30)) break;
+    payload.resize(static_cast<size_t>(head[1]));
+    if (head[1] > 0 && !read_all(in_fd, payload.data(), payload.size())) break;
+    std::string msg = encode_result(job(static_cast<size_t>(head[0]), payload));
     uint64_t len = msg.size();
     if (!write_all(out_fd, &len, sizeof(len)) || !write_all(out_fd, msg.data(), msg.size())) break;
   }
@@ -175,14 +180,44 @@ struct Worker {
 
 class Pool {
  public:
-  Pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton, const DoneFn& done)
-      : count_(count), options_(options), job_(job), skeleton_(skeleton), done_(done), retried_(count, false) {
+  Pool(PoolOptions options, PayloadJobFn job) : options_(std::move(options)), job_(std::move(job)) {}
+  ~Pool() { shut_down(); }
+
+  // One batch. Workers started by an earlier batch are reused.
+  PoolRun batch(size_t count, const PayloadFn* payload, const SkeletonFn& skeleton, const DoneFn& done) {
+    count_ = count;
+    payload_ = payload;
+    skeleton_ = &skeleton;
+    done_ = &done;
+    pending_.clear();
     for (size_t i = 0; i < count; ++i) pending_.push_back(i);
-    const size_t n = std::max<size_t>(1, std::min<size_t>(count, std::max(1, options.jobs)));
-    workers_.resize(n);
+    retried_.assign(count, false);
+    finished_ = 0;
+    first_hook_ran_ = false;
+    result_ = PoolRun{};
+    const size_t n = std::max<size_t>(1, std::min<size_t>(count, std::max(1, options_.jobs)));
+    if (workers_.size() < n) workers_.resize(n);
+    run();
+    return result_;
   }
 
-  PoolRun run() {
+  int live() const {
+    int n = 0;
+    for (const Worker& w : workers_) n += w.child.alive() ? 1 : 0;
+    return n;
+  }
+
+  // Closing its job pipe ends a worker's loop; one that does not end soon is killed.
+  void shut_down() {
+    for (Worker& w : workers_) w.to_child.reset();
+    for (Worker& w : workers_) {
+      w.from_child.reset();
+      w.child.reap(2000);
+    }
+  }
+
+ private:
+  void run() {
     while (finished_ < count_) {
       if (int sig = interrupt_signal()) {
         result_.interrupted = true;
@@ -191,13 +226,14 @@ class Pool {
         break;
       }
       dispatch();
+      if (!first_hook_ran_) {
+        first_hook_ran_ = true;
+        if (options_.while_first_jobs_run) options_.while_first_jobs_run();
+      }
       if (!wait_and_collect()) break;
     }
-    shut_down();
-    return result_;
   }
 
- private:
   // Hands pending jobs to idle workers, starting workers as needed.
   void dispatch() {
     for (Worker& w : workers_) {
@@ -209,8 +245,11 @@ class Pool {
       bool sent = false;
       for (int attempt = 0; attempt < 2 && !sent; ++attempt) {
         if (!w.child.alive() && !spawn(w)) break;
-        uint64_t index = job;
-        sent = write_all(w.to_child.get(), &index, sizeof(index));
+        std::string bytes(2 * sizeof(uint64_t), '\0');
+        if (payload_) bytes += (*payload_)(job);
+        const uint64_t head[2] = {job, bytes.size() - sizeof(head)};
+        std::memcpy(bytes.data(), head, sizeof(head));
+        sent = write_all(w.to_child.get(), bytes.data(), bytes.size());
         if (!sent) retire(w);
       }
       pending_.pop_front();
@@ -305,7 +344,7 @@ class Pool {
     }
     r.time_ms = ms_between(w.started, now);
     ++finished_;
-    done_(w.job, std::move(r));
+    (*done_)(w.job, std::move(r));
     return true;
   }
 
@@ -381,12 +420,12 @@ class Pool {
   }
 
   void report(size_t job, Verdict v, const std::string& message, Clock::time_point started) {
-    CaseResult r = skeleton_(job);
+    CaseResult r = (*skeleton_)(job);
     r.verdict = v;
     r.message = message;
     r.time_ms = ms_between(started, Clock::now());
     ++finished_;
-    done_(job, std::move(r));
+    (*done_)(job, std::move(r));
   }
 
   // Gives every unfinished job the same answer: running ones first (their
@@ -405,25 +444,35 @@ class Pool {
     }
   }
 
-  // Closing its job pipe ends a worker's loop; one that does not end soon is killed.
-  void shut_down() {
-    for (Worker& w : workers_) w.to_child.reset();
-    for (Worker& w : workers_) {
-      w.from_child.reset();
-      w.child.reap(2000);
-    }
-  }
-
-  const size_t count_;
-  const PoolOptions& options_;
-  const JobFn& job_;
-  const SkeletonFn& skeleton_;
-  const DoneFn& done_;
+  const PoolOptions options_;
+  const PayloadJobFn job_;
+  size_t count_ = 0;
+  const PayloadFn* payload_ = nullptr;
+  const SkeletonFn* skeleton_ = nullptr;
+  const DoneFn* done_ = nullptr;
   std::deque<size_t> pending_;
   std::vector<bool> retried_;
   std::vector<Worker> workers_;
   size_t finished_ = 0;
+  bool first_hook_ran_ = false;
   PoolRun result_;
+};
+
+}  // namespace
+
+namespace {
+
+// While a batch runs: a worker that dies must not take the parent with it through
+// a write to its pipe, and SIGINT/SIGTERM become a value.
+struct BatchSignals {
+  BatchSignals() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGPIPE, &ignore, &old);
+  }
+  ~BatchSignals() { ::sigaction(SIGPIPE, &old, nullptr); }
+  struct sigaction old {};
+  InterruptScope interrupts;  // shares the command's scope when it has one
 };
 
 }  // namespace
@@ -431,17 +480,26 @@ class Pool {
 PoolRun run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
                  const DoneFn& done) {
   if (count == 0) return {};
-  // A worker that dies must not take the parent with it through a write to its pipe.
-  struct sigaction ignore {}, old {};
-  ignore.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &ignore, &old);
-  struct RestoreSigpipe {
-    struct sigaction old;
-    ~RestoreSigpipe() { ::sigaction(SIGPIPE, &old, nullptr); }
-  } restore{old};
-  InterruptScope interrupts;  // shares the command's scope when it has one
-  Pool pool(count, options, job, skeleton, done);
-  return pool.run();
+  BatchSignals signals;
+  Pool pool(options, [&job](size_t index, const std::string&) { return job(index); });
+  return pool.batch(count, nullptr, skeleton, done);
 }
+
+class WorkerPool::Impl : public Pool {
+ public:
+  using Pool::Pool;
+};
+
+WorkerPool::WorkerPool(PoolOptions options, PayloadJobFn job)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(job))) {}
+WorkerPool::~WorkerPool() = default;
+
+PoolRun WorkerPool::run(size_t count, const PayloadFn& payload, const SkeletonFn& skeleton, const DoneFn& done) {
+  if (count == 0) return {};
+  BatchSignals signals;
+  return impl_->batch(count, &payload, skeleton, done);
+}
+
+int WorkerPool::live_workers() const { return impl_->live(); }
 
 }  // namespace sc

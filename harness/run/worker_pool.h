@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "run/case_result.h"
@@ -36,6 +37,11 @@ struct PoolOptions {
   // retried once on a fresh worker, and reported as an infrastructure `error`
   // if that happens again.
   bool retry_external_kills = true;
+  // Runs once in the parent right after the first jobs were handed to workers, so
+  // that its work (the lint of the batch's shaders) overlaps the workers' first
+  // renders instead of delaying them. Results that arrive meanwhile wait in their
+  // pipes: no DoneFn runs before it returns.
+  std::function<void()> while_first_jobs_run;
   // Tests replace poll() to simulate its failure.
   int (*poll_fn)(pollfd*, nfds_t, int) = ::poll;
 };
@@ -57,5 +63,32 @@ using DoneFn = std::function<void(size_t index, CaseResult&& result)>;
 // SIGINT and SIGTERM are caught while it runs (and restored after).
 PoolRun run_pool(size_t count, const PoolOptions& options, const JobFn& job, const SkeletonFn& skeleton,
                  const DoneFn& done);
+
+// Jobs that carry what they are about. A forked worker sees the parent's memory as
+// it was at the fork: a pool that outlives one batch (run --watch) sends each job
+// the bytes it needs (a case file's path), and the worker reads the files itself.
+using PayloadJobFn = std::function<CaseResult(size_t index, const std::string& payload)>;
+// Runs in the parent: the payload of job `index` of the current batch.
+using PayloadFn = std::function<std::string(size_t index)>;
+
+// A pool whose workers live across batches, keeping their GL contexts, compiled
+// programs and decoded goldens; a worker that times out or dies is replaced by a
+// fresh fork on the next dispatch. Workers are killed and reaped by the destructor.
+class WorkerPool {
+ public:
+  WorkerPool(PoolOptions options, PayloadJobFn job);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  // One batch of `count` jobs, with the same guarantees as run_pool.
+  PoolRun run(size_t count, const PayloadFn& payload, const SkeletonFn& skeleton, const DoneFn& done);
+  // Workers alive now (between batches they idle, blocked on their pipes).
+  int live_workers() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace sc
