@@ -84,7 +84,8 @@ add_library(sc_run STATIC
   run/worker_setup.cpp
   run/interrupt.cpp
   run/result_codec.cpp
-  run/batch.cpp)
+  run/batch.cpp
+  run/watch.cpp)
 target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint)
 
 add_executable(shadercheck

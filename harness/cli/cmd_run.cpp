@@ -1,7 +1,63 @@
+#include <iostream>
+#include <set>
+
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
+#include "cli/shard_option.h"
+#include "core/exit_status.h"
+#include "report/console.h"
+#include "run/golden_digests.h"
+#include "run/watch.h"
 
 namespace sc {
+namespace {
+
+int run_watch_cli(BatchCli& cli) {
+  if (!cli.cross_check.empty() || !cli.json_path.empty() || !cli.junit_path.empty()) {
+    std::cerr << "shadercheck run: error: --watch writes no reports and does not cross-check: drop --json, "
+                 "--junit and --cross-check\n";
+    return to_int(ExitStatus::usage);
+  }
+  if (!resolve_shard_option("run", cli.shard, cli.options.shard, std::cerr)) return to_int(ExitStatus::usage);
+  cli.options.run.cache_dir = GoldenDigests::default_dir();
+  WatchOptions wo;
+  wo.batch = cli.options;
+  if (const char* n = std::getenv("SHADERCHECK_WATCH_ROUNDS")) wo.max_rounds = std::atoi(n);  // tests, benchmarks
+  std::set<std::string> seen;
+  WatchCallbacks cb;
+  cb.changed = [&](const CaseResult& now, const CaseResult* before, int index, int total) {
+    if (!before) {
+      if (!cli.quiet || now.verdict != Verdict::pass) print_case_line(std::cout, now, index, total, &seen);
+      return;
+    }
+    char t[32];
+    std::snprintf(t, sizeof(t), "%.1f ms", now.time_ms);
+    std::cout << verdict_info(now.verdict).label << ": " << now.name << " (was " << verdict_info(before->verdict).label
+              << ") [" << t << "]\n";
+    if (now.verdict != Verdict::pass && !now.message.empty()) std::cout << "    " << now.message << "\n";
+    for (const auto& d : now.diagnostics) std::cout << "    " << format(d) << "\n";
+  };
+  cb.removed = [&](const CaseResult& last) { std::cout << "REMOVED: " << last.name << " (" << last.file << ")\n"; };
+  cb.round = [&](const WatchRound& r) {
+    Summary s = summarize(r.all, r.ms);
+    if (r.initial) {
+      print_summary(std::cout, r.all, s);
+    } else {
+      char line[160];
+      std::snprintf(line, sizeof(line), "re-checked %zu case%s in %.1f ms: %zu changed; %d of %d pass\n", r.checked,
+                    r.checked == 1 ? "" : "s", r.ms, r.changed, s.total - s.failures, s.total);
+      std::cout << line;
+    }
+    std::cout.flush();
+  };
+  cb.note = [](const std::string& text) {
+    std::cout << text << "\n";
+    std::cout.flush();
+  };
+  return watch_cases(wo, cb);
+}
+
+}  // namespace
 
 int cmd_run(int argc, char** argv) {
   CLI::App app{"Render every case and compare it with its golden image. Never writes goldens.", "shadercheck run"};
@@ -13,13 +69,17 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--cross-check", cli.cross_check,
                  "re-render every case on this Gallium driver (softpipe: no loop cap, no JIT) and fail the "
                  "cases whose verdict differs");
-  bool no_lint = false;
+  bool no_lint = false, watch = false;
+  app.add_flag("--watch", watch,
+               "check every case, then keep the workers and re-check the cases that use a file when it is saved "
+               "(case, shader, golden); prints only what changed. Ctrl-C stops");
   app.add_flag("--no-lint", no_lint, "do not lint the cases' shaders (lint findings are reported, never change a verdict)");
   app.footer(exit_status_footer());
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   cli.options.run.mode = RunMode::check;
   cli.options.lint = !no_lint;
+  if (watch) return run_watch_cli(cli);
   return run_batch_cli(cli, "run");
 }
 

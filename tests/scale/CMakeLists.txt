@@ -1,5 +1,5 @@
-# Scaling (docs/SCALING.md): the image module loaded on demand, --shard K/N and
-# merge (ctest -R '^scale\.').
+# Scaling (docs/SCALING.md): the image module loaded on demand, run --watch,
+# --shard K/N and merge (ctest -R '^scale\.').
 add_executable(scale_image_module_test image_module_test.cpp)
 target_link_libraries(scale_image_module_test PRIVATE sc_image sc_core GTest::gtest_main)
 gtest_discover_tests(scale_image_module_test TEST_PREFIX "scale.unit." DISCOVERY_TIMEOUT 60)
@@ -9,3 +9,5 @@ foreach(t image_module_lazy shard_merge_run grade_shard_merge)
   add_test(NAME scale.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set_tests_properties(scale.${t} PROPERTIES ENVIRONMENT "${SCALE_ENV}" TIMEOUT 300)
 endforeach()
+add_test(NAME scale.watch_mode COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/watch_mode.py)
+set_tests_properties(scale.watch_mode PROPERTIES ENVIRONMENT "${SCALE_ENV}" TIMEOUT 300)
