@@ -1,5 +1,5 @@
 # Scaling (docs/SCALING.md): the image module loaded on demand, run --watch,
-# --shard K/N and merge (ctest -R '^scale\.').
+# --shard K/N and merge, and a real Slurm cluster (ctest -R '^scale\.').
 add_executable(scale_image_module_test image_module_test.cpp)
 target_link_libraries(scale_image_module_test PRIVATE sc_image sc_core GTest::gtest_main)
 gtest_discover_tests(scale_image_module_test TEST_PREFIX "scale.unit." DISCOVERY_TIMEOUT 60)
@@ -11,3 +11,7 @@ foreach(t image_module_lazy shard_merge_run grade_shard_merge)
 endforeach()
 add_test(NAME scale.watch_mode COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/watch_mode.py)
 set_tests_properties(scale.watch_mode PROPERTIES ENVIRONMENT "${SCALE_ENV}" TIMEOUT 300)
+# Starts munged, slurmctld and slurmd of its own; exit 77 = skipped (not root, no Slurm).
+add_test(NAME scale.slurm_grade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_grade.sh)
+set_tests_properties(scale.slurm_grade PROPERTIES ENVIRONMENT "${SCALE_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE)
