@@ -85,6 +85,7 @@ add_library(sc_run STATIC
   run/interrupt.cpp
   run/result_codec.cpp
   run/batch.cpp
+  run/lint_cache.cpp
   run/watch.cpp)
 target_link_libraries(sc_run PUBLIC sc_core sc_result sc_cases sc_render sc_image sc_report sc_lint)
 

@@ -11,6 +11,7 @@
 #include "core/text_util.h"
 #include "image/image_module.h"
 #include "run/golden_digests.h"
+#include "run/lint_cache.h"
 #include "lint/lint.h"
 
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ namespace sc {
 
 // Lint findings for each spec, one lint per distinct pair. The compiler's own
 // messages are left out: the renderer's compiler reports those for the case.
-std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<CaseSpec>& specs) {
+std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<CaseSpec>& specs, LintCache* cache) {
   std::map<std::pair<std::string, std::string>, Diagnostics> by_pair;
   std::vector<Diagnostics> out(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
@@ -28,9 +29,13 @@ std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<Case
       auto it = by_pair.find(key);
       if (it == by_pair.end()) {
         Diagnostics keep;
-        for (Diagnostic& d : linter.lint_pair(o.shaders.vertex, o.shaders.fragment).diagnostics)
-          if (d.rule != "compile" && d.rule != "link" && d.rule != "io" && d.rule != "stage" && d.rule != "include")
-            keep.push_back(std::move(d));
+        if (!cache || !cache->lookup(o.shaders.vertex, o.shaders.fragment, keep)) {
+          lint::LintResult r = linter.lint_pair(o.shaders.vertex, o.shaders.fragment);
+          for (Diagnostic& d : r.diagnostics)
+            if (d.rule != "compile" && d.rule != "link" && d.rule != "io" && d.rule != "stage" && d.rule != "include")
+              keep.push_back(std::move(d));
+          if (cache && !r.setup_error) cache->store(o.shaders.vertex, o.shaders.fragment, keep);
+        }
         it = by_pair.emplace(key, std::move(keep)).first;
       }
       out[i].insert(out[i].end(), it->second.begin(), it->second.end());
@@ -193,8 +198,30 @@ BatchResult run_batch(const BatchOptions& options, const ProgressFn& on_done) {
   std::vector<Diagnostics> lint_findings(specs.size());
   if (options.lint)
     pool.while_first_jobs_run = [&] {
+      // The Linter (glslang's start-up) is made only for a pair the cache does not know.
+      LintCache cache(options.run.cache_dir);
+      std::vector<CaseSpec> missed;
+      std::vector<size_t> missed_at;
+      for (size_t i = 0; i < specs.size(); ++i) {
+        bool all = true;
+        for (const ObjectSpec& o : specs[i].objects) {
+          Diagnostics ds;
+          if (!cache.lookup(o.shaders.vertex, o.shaders.fragment, ds)) {
+            all = false;
+            break;
+          }
+          lint_findings[i].insert(lint_findings[i].end(), ds.begin(), ds.end());
+        }
+        if (!all) {
+          lint_findings[i].clear();
+          missed.push_back(specs[i]);
+          missed_at.push_back(i);
+        }
+      }
+      if (missed.empty()) return;
       lint::Linter linter;
-      lint_findings = lint_specs(linter, specs);
+      std::vector<Diagnostics> found = lint_specs(linter, missed, &cache);
+      for (size_t k = 0; k < missed.size(); ++k) lint_findings[missed_at[k]] = std::move(found[k]);
     };
   std::vector<CaseResult> results(specs.size());
   PoolRun ran = run_pool(specs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {

@@ -74,7 +74,10 @@ bool batch_needs_image_files(const BatchOptions& options, const std::vector<Case
 
 // Lint findings for each spec (rule findings only; the renderer reports compile
 // and link errors), one lint per distinct shader pair.
-std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<CaseSpec>& specs);
+// With `cache`, a pair's findings are looked up first and stored after linting (run/lint_cache.h).
+class LintCache;
+std::vector<Diagnostics> lint_specs(lint::Linter& linter, const std::vector<CaseSpec>& specs,
+                                    LintCache* cache = nullptr);
 
 // The shard key of a case file found under the argument `root` (core/shard.h).
 std::string case_shard_key(const std::string& file, const std::string& root);
