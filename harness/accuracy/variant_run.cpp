@@ -12,6 +12,7 @@
 #include "accuracy/comparators.h"
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "image/image_module.h"
 #include "run/golden_match.h"
 
 namespace fs = std::filesystem;
@@ -169,6 +170,7 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
   };
   std::vector<JobOutcome> out(jobs.size());
   size_t done = 0;
+  preload_image_module();  // workers decode goldens and write images: once here, not in each worker
   run_pool(jobs.size(), pool, job, skeleton, [&](size_t i, CaseResult&& r) {
     out[i] = from_case_result(r);
     if (out[i].message.empty()) out[i].message = r.message;

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "core/exit_status.h"
 #include "image/image_io.h"
+#include "image/image_module.h"
 #include "cli/validators.h"
 #include "core/text_util.h"
 #include "run/batch.h"
@@ -131,6 +132,7 @@ int cmd_verify_golden(int argc, char** argv) {
   }
   InterruptScope interrupts;
   pool.worker_setup = worker_setup_hook(setup);
+  preload_image_module();  // every worker decodes goldens
   std::vector<CaseResult> results(specs.size());
   PoolRun ran = run_pool(
       specs.size(), pool, [&](size_t i) { return verify_case(specs[i], out_dir); },

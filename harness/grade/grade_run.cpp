@@ -24,6 +24,7 @@
 #include "report/grade_report.h"
 #include "grade/progress.h"
 #include "grade/submission.h"
+#include "image/image_module.h"
 #include "report/result_json.h"
 #include "run/interrupt.h"
 #include "run/worker_pool.h"
@@ -289,6 +290,8 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
   // Interrupted: what finished is in the journal and in the outputs below; the
   // rest is graded by the next run (the journal resumes it).
   InterruptScope interrupts;
+  // Workers write expected and failure images: load the image module before they fork.
+  if (!todo.empty()) preload_image_module();
   PoolRun ran = run_pool(todo.size(), pool, job_fn, skeleton, [&](size_t k, CaseResult&& r) {
     const Job& j = jobs[todo[k]];
     if (r.verdict == Verdict::interrupted) return;

@@ -43,6 +43,15 @@ inline constexpr const char* kImageModuleFile = "shadercheck-image.so";
 // cannot be found or loaded (the error names every place looked at).
 const ImageModuleApi* image_module(std::string& error);
 
+// For a parent about to fork workers that will read or write image files (grade,
+// bless, the accuracy tools): loads the module once here, so that no worker pays
+// for it inside a job's time limit. A failure is left for the job that needs the
+// module to report.
+inline void preload_image_module() {
+  std::string ignored;
+  image_module(ignored);
+}
+
 // True once this process has loaded the module (for tests and for deciding
 // whether a forked worker inherits it).
 bool image_module_loaded();

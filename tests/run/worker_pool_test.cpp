@@ -146,12 +146,17 @@ int children_of_this_process() {
 }
 
 int g_polls = 0;
+// Fails once only the jobs that never finish are left: the first poll that sees
+// nothing for 2 s. (Failing "after two polls" raced: when jobs 0 and 1 were both
+// collected by the first poll, the second one waited out the 30 s job limit.)
 int poll_fails_after_two(pollfd* fds, nfds_t n, int timeout) {
-  if (++g_polls > 2) {
+  ++g_polls;
+  int rc = ::poll(fds, n, timeout < 0 || timeout > 2000 ? 2000 : timeout);
+  if (rc == 0) {
     errno = EBADF;
     return -1;
   }
-  return ::poll(fds, n, timeout);
+  return rc;
 }
 
 TEST(WorkerPool, PollFailureReportsEveryUnfinishedJobAndLeavesNoWorker) {
