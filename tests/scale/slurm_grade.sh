@@ -89,9 +89,19 @@ python3 "$SOURCE_DIR/tests/grade/make_class.py" "$SOURCE_DIR" "$TMP/lab" --bench
 A="$SOURCE_DIR/assignments/lab09.yaml"
 # Each array task grades its shard (shard = task index + 1 of 4, from SLURM_ARRAY_TASK_*).
 t0=$(date +%s.%N)
-timeout 900 sbatch --wait --array=0-3 --cpus-per-task=1 --output="$C/task-%a.log" --job-name=grade \
-  --wrap "date +%s.%N; \"$SHADERCHECK\" grade \"$A\" --submissions \"$TMP/lab/class\" --out \"$C/shards/\$SLURM_ARRAY_TASK_ID\" --jobs 1 -q --no-progress; date +%s.%N" \
-  >"$TMP/out" 2>&1 || { cat "$TMP/out" "$C"/task-*.log "$C/slurmd.log" >&2 2>/dev/null; fail "sbatch --array failed"; }
+# sbatch --wait polls with a back-off of up to 32 s; squeue every 0.2 s says sooner
+# when the array is done. Each task ends its log with GRADE-OK when grade succeeded.
+jid=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --output="$C/task-%a.log" --job-name=grade \
+  --wrap "date +%s.%N; \"$SHADERCHECK\" grade \"$A\" --submissions \"$TMP/lab/class\" --out \"$C/shards/\$SLURM_ARRAY_TASK_ID\" --jobs 1 -q --no-progress && echo GRADE-OK; date +%s.%N") ||
+  fail "sbatch failed: $jid"
+for _ in $(seq 4500); do
+  [ -z "$(squeue -h -j "${jid%%;*}" 2>/dev/null)" ] && break
+  sleep 0.2
+done
+[ -z "$(squeue -h -j "${jid%%;*}" 2>/dev/null)" ] || fail "the array job did not finish within 15 minutes"
+for k in 0 1 2 3; do
+  grep -q GRADE-OK "$C/task-$k.log" 2>/dev/null || { cat "$C/task-$k.log" "$C/slurmd.log" >&2 2>/dev/null; fail "array task $k failed"; }
+done
 t1=$(date +%s.%N)
 python3 - "$C" "$t0" <<'PY'  # each task's log starts and ends with the time (date +%s.%N)
 import sys
