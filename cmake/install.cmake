@@ -8,6 +8,9 @@ include(CMakePackageConfigHelpers)
 
 install(TARGETS shadercheck shadercheck-engine EXPORT shadercheckTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# OpenImageIO's module, loaded on first use from ../lib/shadercheck/ beside bin/
+# (image/image_module.cpp).
+install(TARGETS shadercheck-image LIBRARY DESTINATION lib/shadercheck)
 
 set(SC_DATA_DIR ${CMAKE_INSTALL_DATADIR}/shadercheck)
 # Case files say `../../shaders/x.frag` and `../../golden/x.png`: the three folders

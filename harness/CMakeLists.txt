@@ -4,7 +4,8 @@
 #   sc_lint   glslang-based linter (the only user of glslang)
 #   sc_glcontext GL contexts: OSMesa and EGL, loaded with dlopen (no GL library linked)
 #   sc_render Renderer interface and the GL renderer over a context (the only user of GL calls)
-#   sc_image  PNG/EXR I/O and comparison (the only user of OpenImageIO)
+#   sc_image  PNG/EXR I/O and comparison ; OpenImageIO only in the module
+#             shadercheck-image.so, loaded on first use (image/image_module.h)
 #   sc_run    running cases: the case runner and the forked worker pool
 #   sc_report console, JSON and JUnit reports
 # Two executables: `shadercheck` (CLI; lints in-process, links no image or GL
@@ -24,7 +25,8 @@ add_library(sc_core STATIC
 
   core/terminal.cpp
   core/progress.cpp
-  core/github.cpp)
+  core/github.cpp
+  core/shard.cpp)
 target_include_directories(sc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sc_cases STATIC
@@ -74,8 +76,19 @@ target_link_libraries(sc_render PUBLIC sc_core sc_cases sc_binding sc_glcontext 
 
 add_library(sc_image STATIC
   image/image_io.cpp
+  image/image_module.cpp
   image/compare.cpp)
-target_link_libraries(sc_image PUBLIC sc_core PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(sc_image PUBLIC sc_core PRIVATE ${CMAKE_DL_LIBS})
+# OpenImageIO lives in a module loaded with dlopen on the first image file read or
+# written (image/image_module.h): linked into the engine it cost ~170-230 ms per
+# process start, paid even by runs that never decode an image. Built beside the
+# executables, where image_module.cpp looks for it; whatever links sc_image gets it built.
+add_library(shadercheck-image MODULE image/oiio_module.cpp)
+target_include_directories(shadercheck-image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadercheck-image PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(shadercheck-image PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(sc_image shadercheck-image)
 
 # The result model (CaseResult) of the run layer, apart so that reports and the
 # lint-only front end can use it without linking a renderer or image code.
@@ -108,7 +121,9 @@ add_library(sc_run STATIC
   run/golden_match.cpp
   run/worker_setup.cpp
   run/sandbox.cpp
-  run/batch.cpp)
+  run/batch.cpp
+  run/lint_cache.cpp
+  run/watch.cpp)
 target_link_libraries(sc_run PUBLIC sc_core sc_result sc_pool sc_cases sc_render sc_image sc_report sc_lint
                              PRIVATE PkgConfig::SECCOMP)
 

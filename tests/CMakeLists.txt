@@ -6,7 +6,7 @@ target_link_libraries(run_tests PRIVATE sc_run GTest::gtest_main)
 target_compile_definitions(run_tests PRIVATE SC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(run_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-foreach(dir unit lint accuracy grade)
+foreach(dir unit lint accuracy grade scale)
   add_subdirectory(${dir})
 endforeach()
 # ctest -L unit|lint|accuracy|grade: each folder's tests carry its label (a

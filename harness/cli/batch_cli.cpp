@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/renderer_option.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "core/text_util.h"
 #include "core/github.h"
@@ -44,6 +45,7 @@ void add_batch_options(CLI::App& app, BatchCli& cli) {
   app.add_flag("-q,--quiet", cli.quiet, "print only cases that do not pass, and the summary");
   add_color_option(app, cli.color);
   add_renderer_option(app, o.setup.renderer)->each([&cli](const std::string& text) { cli.renderer_text = text; });
+  add_shard_option(app, cli.shard);
   o.setup.memory_limit_mb = kDefaultWorkerMemoryMb;
   app.add_flag("!--no-sandbox", o.sandbox,
                "let workers keep their file, network and process rights (docs/SECURITY.md: only for trusted shaders)");
@@ -177,6 +179,7 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   // Ctrl-C or SIGTERM mid-batch: the workers are stopped, the reports are written
   // for what finished (the rest `interrupted`), and the exit status is 130.
   InterruptScope interrupts;
+  if (!resolve_shard_option(command, cli.shard, cli.options.shard, std::cerr)) return to_int(ExitStatus::usage);
   cli.options.run.cache_dir = GoldenDigests::default_dir();
   if (cli.json_path == "-" && cli.junit_path == "-") {
     std::cerr << "shadercheck " << command << ": error: --json - and --junit - cannot both use standard output\n";
@@ -216,10 +219,22 @@ int run_batch_cli(BatchCli& cli, const char* command) {
   if (cli.refresh_digests)  // after the workers: decoding goldens here cannot disturb a fork
     for (const auto& f : refresh_digest_sidecars(batch.goldens)) con << "wrote " << f << "\n";
   Summary summary = summarize(batch.results, batch.wall_ms);
+  if (cli.options.shard.active())
+    con << "shard " << cli.options.shard.text() << ": " << batch.results.size() << " of "
+        << batch.unsharded_total << " case files\n";
   print_summary(con, batch.results, summary, style);
   con.flush();
   bool report_failed = false;
-  if (!cli.json_path.empty() && !write_report(cli.json_path, run_report_json(batch.results, summary, renderer_spec(cli.options.setup.renderer)), "JSON report"))
+  const Shard& shard = cli.options.shard;
+  const std::string spec = renderer_spec(cli.options.setup.renderer);
+  // A shard's report also says where each of its cases goes among all of them, for `shadercheck merge`.
+  const std::string json_text =
+      shard.active() ? shard_report_json(batch.results, summary,
+                                         ShardReportInfo{shard.index + 1, shard.count, batch.unsharded_total,
+                                                         batch.positions},
+                                         spec)
+                     : run_report_json(batch.results, summary, spec);
+  if (!cli.json_path.empty() && !write_report(cli.json_path, json_text, "JSON report"))
     report_failed = true;
   if (!cli.junit_path.empty() &&
       !write_report(cli.junit_path, run_report_junit(batch.results, summary, JunitContext{command}), "JUnit report"))
@@ -235,6 +250,11 @@ int run_batch_cli(BatchCli& cli, const char* command) {
       con << "wrote " << page << "\n";
     else
       report_failed = true;
+  }
+  if (batch.results.empty() && shard.active() && batch.unsharded_total > 0) {
+    // A small suite over many shards: this one owns none of the cases, which is not an error.
+    std::cout << "shard " << shard.text() << " owns none of the " << batch.unsharded_total << " cases\n";
+    return to_int(ExitStatus::ok);
   }
   if (batch.results.empty()) {
     std::cerr << "shadercheck " << command << ": error: no cases found\n";

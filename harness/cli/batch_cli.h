@@ -23,6 +23,7 @@ struct BatchCli {
   std::vector<std::string> using_shaders;  // run --using: only the cases that draw with these shader files
   bool console_to_stderr = false;  // render -o -: the image is standard output
   std::string renderer_text;     // --renderer as given, repeated in the HTML report's bless commands
+  std::string shard;             // --shard K/N as given ("" = from the environment, or none)
 };
 
 // Adds PATH..., --jobs, --timeout, --vertex, --fragment, --json, --junit, --html, --color, -q.

@@ -9,6 +9,7 @@
 #include "cli/batch_cli.h"
 #include "cli/commands.h"
 #include "cli/renderer_option.h"
+#include "cli/shard_option.h"
 #include "core/exit_status.h"
 #include "core/progress.h"
 #include "core/terminal.h"
@@ -44,11 +45,28 @@ int cmd_sweep(int argc, char** argv) {
   app.add_option("--csv", csv_path, "write the CSV to FILE (default: standard output)");
   app.add_flag("-q,--quiet", quiet, "no progress bar (drawn on standard error when that is a terminal) and no table");
   add_renderer_option(app, o.setup.renderer);
+  std::string shard_text;
+  add_shard_option(app, shard_text)->description(
+      "measure only the image sizes shard K of N owns (key: the size); the shards' CSV rows together are the "
+      "whole sweep's. Default: Bazel's or a Slurm array's variables; --shard 1/1 ignores them");
   app.footer("Time per case = draw + readback (steady state: a new program's JIT is left out) + decoding the\n"
              "PNG golden + the comparison. Exit status: 0 done; 2 usage error.");
   int status = 0;
   if (parse_or_exit(app, argc, argv, status)) return status;
   o.setup.sandbox = worker_sandbox_base(sandbox);
+  Shard shard;
+  if (!resolve_shard_option("sweep", shard_text, shard, std::cerr)) return to_int(ExitStatus::usage);
+  if (shard.active()) {
+    std::vector<int> mine;
+    for (int size : o.sizes)
+      if (shard_owns(shard, "size:" + std::to_string(size))) mine.push_back(size);
+    if (mine.empty()) {
+      std::cerr << "shadercheck sweep: shard " << shard.text() << " owns none of the " << o.sizes.size()
+                << " sizes\n";
+      return to_int(ExitStatus::ok);
+    }
+    o.sizes = mine;
+  }
   if (!comparators.empty()) {
     o.comparators.clear();
     for (const std::string& c : comparators) {

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "image/image_module.h"
 #include "run/golden_digests.h"
 
 namespace sc {
@@ -17,6 +18,11 @@ SandboxPolicy worker_sandbox_base(bool enabled) {
   p.enabled = enabled;
   for (const std::string& d : {mesa_shader_cache_dir(), GoldenDigests::default_dir()})
     if (!d.empty()) p.write_paths.push_back(d);
+  // The image module is loaded on a worker's first image file, which may come
+  // after the sandbox is applied (image/image_module.h).
+  std::error_code ec;
+  for (const std::string& m : image_module_places())
+    if (std::filesystem::is_regular_file(m, ec)) p.read_paths.push_back(m);
   return p;
 }
 
