@@ -40,11 +40,3 @@ add_test(NAME lint_cli_links_no_image_or_gl_library
          COMMAND sh -c "if ldd \"$1\" | grep -i -E 'OpenImageIO|OSMesa|libGL|libEGL|libOpenEXR'; then echo 'shadercheck links an image or GL library'; exit 1; fi; echo ok"
                  sh $<TARGET_FILE:shadercheck>)
 
-# The front end under libFuzzer (clang only; off by default): tests/lint/fuzz_parse_glsl.cpp.
-option(SC_LINT_FUZZ "Build the libFuzzer target fuzz_parse_glsl (needs clang)" OFF)
-if(SC_LINT_FUZZ)
-  add_executable(fuzz_parse_glsl fuzz_parse_glsl.cpp)
-  target_compile_options(fuzz_parse_glsl PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_parse_glsl PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_parse_glsl PRIVATE sc_lint)
-endif()

@@ -1,7 +1,6 @@
 // libFuzzer target for the linter's front end: any bytes through parse_glsl() and the
-// walks every rule makes. Built with -DSC_LINT_FUZZ=ON and clang:
-//   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DSC_LINT_FUZZ=ON
-//   cmake --build build-fuzz --target fuzz_parse_glsl && build-fuzz/fuzz_parse_glsl shaders/
+// walks every rule makes (a shader in a pull request or a student's zip).
+// scripts/fuzz builds and runs it with the other targets.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
