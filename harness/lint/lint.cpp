@@ -1,13 +1,17 @@
 #include "lint/lint.h"
 
+#include <filesystem>
+
 #include <dirent.h>
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
 #include "cases/case_loader.h"
+#include "core/file_walk.h"
 #include "lint/compiler.h"
 #include "lint/config.h"
 #include "lint/finding_list.h"
@@ -44,23 +48,23 @@ bool is_dir(const std::string& p) {
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-void list_shaders(const std::string& dir, std::vector<std::string>& out) {
-  DIR* d = ::opendir(dir.c_str());
-  if (!d) return;
-  std::vector<std::string> names;
-  while (dirent* e = ::readdir(d)) {
-    std::string n = e->d_name;
-    if (n == "." || n == ".." || n[0] == '.') continue;
-    names.push_back(n);
-  }
-  ::closedir(d);
-  std::sort(names.begin(), names.end());
-  std::string base = dir.back() == '/' ? dir : dir + "/";
-  for (const auto& n : names) {
-    std::string p = base + n;
-    Stage s;
-    if (is_dir(p)) list_shaders(p, out);
-    else if (stage_from_path(p, s)) out.push_back(p);
+// The shaders under `dir` (core/file_walk: dotfiles skipped, folder links not
+// followed). A file that is a link to somewhere outside `dir` is refused by path:
+// a committed `x.frag -> /proc/self/environ` or `-> ~/.ssh/id_rsa` must not be read.
+void list_shaders(const std::string& dir, std::vector<std::string>& out, Diagnostics& refused) {
+  std::error_code ec;
+  const std::filesystem::path root = std::filesystem::weakly_canonical(std::filesystem::absolute(dir, ec), ec);
+  const std::string prefix = root.string() + (root.string().back() == '/' ? "" : "/");
+  for (const std::string& p : walk_files(dir, [](const std::string& f) {
+         Stage s;
+         return stage_from_path(f, s);
+       })) {
+    const std::string real = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec).string();
+    if (ec || real.compare(0, prefix.size(), prefix) != 0) {
+      refused.push_back(make_error(p, 0, 0, "io", "a link to a file outside " + dir + ": not read"));
+      continue;
+    }
+    out.push_back(p);
   }
 }
 
@@ -161,7 +165,15 @@ struct Linter::Impl {
     // Without an #include's text the tree is not the whole stage: rules judging the whole
     // stage (an unused uniform, a pair's interface) could be wrong.
     if (!u->source.diagnostics.empty()) u->syntax->complete = false;
-    compile_stage(*u);
+    if (u->syntax->beyond_limits) {
+      // 100 000 chained terms overflow glslang's traversal stack, a macro-doubling
+      // bomb takes its preprocessor to gigabytes: the syntax error above says where.
+      u->compiled = false;
+      u->compiler.push_back(Diagnostic{path, 0, 0, Severity::error, "compile",
+                                       "not checked: the shader is beyond the linter's limits (see the note below); glslang did not compile it"});
+    } else {
+      compile_stage(*u);
+    }
     return u;
   }
 
@@ -308,7 +320,10 @@ LintResult Linter::lint_paths(const std::vector<std::string>& paths) {
   for (const auto& p : paths) {
     if (is_dir(p)) {
       size_t before = files.size();
-      list_shaders(p, files);
+      Diagnostics refused;
+      list_shaders(p, files, refused);
+      if (!refused.empty()) r.setup_error = true;
+      append_diagnostics(r.findings, std::move(refused));
       if (files.size() == before)
         append_diagnostics(r.findings, {make_warning(p, 0, 0, "io", "no shader files (.vert, .frag, ...) in this folder")});
       continue;

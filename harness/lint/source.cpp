@@ -1,6 +1,7 @@
 #include "lint/source.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sys/stat.h>
 
@@ -62,9 +63,31 @@ std::vector<std::string> split_lines(const std::string& text) {
   return lines;
 }
 
+// The real path of `p` ("" when it cannot be resolved).
+std::string real_path(const std::string& p) {
+  std::error_code ec;
+  std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
+  return ec ? std::string() : r.string();
+}
+
+bool is_under(const std::string& path, const std::string& root) {
+  if (root.empty() || path.empty()) return false;
+  if (path == root) return true;
+  const std::string prefix = root.back() == '/' ? root : root + "/";
+  return path.compare(0, prefix.size(), prefix) == 0;
+}
+
 struct Expander {
   const std::vector<std::string>& include_dirs;
   SourceText& out;
+  std::vector<std::string> roots;  // real paths: the top-level file's folder, the -I folders
+
+  bool inside_roots(const std::string& file) const {
+    const std::string r = real_path(file);
+    for (const std::string& root : roots)
+      if (is_under(r, root)) return true;
+    return false;
+  }
 
   void expand(int file_index, std::vector<int>& chain) {
     std::vector<std::string> lines = split_lines(out.contents[file_index]);
@@ -102,6 +125,15 @@ struct Expander {
                                                  (include_dirs.empty() ? " (no -I directories given)" : "")));
         continue;
       }
+      // An include stays inside the linted shader's folder tree or an -I folder, after
+      // symlinks are resolved: `#include "../../etc/x"` in a pull request must not
+      // print another file's lines (docs/SECURITY.md). Only the path is named.
+      if (!inside_roots(found)) {
+        out.diagnostics.push_back(make_error(path, line_no, col, "include",
+                                             "'" + name + "' resolves outside the shader's folder and the -I folders: "
+                                             "not read"));
+        continue;
+      }
       int index = -1;
       for (size_t f = 0; f < out.files.size(); ++f)
         if (out.files[f] == found) index = static_cast<int>(f);
@@ -137,7 +169,10 @@ void load_source_text(const std::string& path, const std::string& text, const st
   out = SourceText{};
   out.files.push_back(path);
   out.contents.push_back(text);
-  Expander e{include_dirs, out};
+  Expander e{include_dirs, out, {}};
+  const std::string top = dir_of(path);
+  e.roots.push_back(real_path(top.empty() ? "." : top));
+  for (const std::string& d : include_dirs) e.roots.push_back(real_path(d));
   std::vector<int> chain{0};
   e.expand(0, chain);
 }

@@ -33,7 +33,7 @@ scenario() {
     fail "$name: took $(python3 -c "print(round($end - $start, 1))") s, limit $limit s"
   if grep -q "$SC_SECRET" "$TMP/out/$name.log"; then fail "$name: the output quotes the environment"; fi
   for f in /proc/[0-9]*/cmdline; do
-    if tr '\0' ' ' <"$f" 2>/dev/null | grep -q -- "$TMP/c"; then fail "$name: a process was left behind: $f"; fi
+    if { tr '\0' ' ' <"$f"; } 2>/dev/null | grep -q -- "$TMP/c"; then fail "$name: a process was left behind: $f"; fi
   done
   echo "ok: $name (exit $status)"
 }
@@ -126,4 +126,37 @@ if mount -t tmpfs -o size=24k tmpfs "$TMP/full" 2>/dev/null; then
 else
   echo "skip: full-disk scenario (cannot mount a tmpfs here)"
 fi
+# Shaders that used to crash or exhaust the parent through lint (glslang's recursive
+# traversal, its unbounded preprocessor): 100 000 chained terms, a macro-doubling bomb.
+# lint refuses them (exit 1, located); run lints in its parent and draws in a worker.
+python3 - "$TMP/c/deep.frag" "$TMP/c/bomb.frag" <<'PY'
+import sys
+open(sys.argv[1], "w").write("#version 330 core\nout vec4 FragColor;\nuniform float x;\nvoid main() { float y = "
+                             + "+".join(["x"] * 100000) + "; FragColor = vec4(y); }\n")
+lines = ["#version 330 core", "#define A0 x"] + ["#define A%d A%d+A%d" % (i, i - 1, i - 1) for i in range(1, 40)]
+open(sys.argv[2], "w").write("\n".join(lines + ["uniform float x;", "out vec4 F;", "void main() { F = vec4(A39); }", ""]))
+PY
+for s in deep bomb; do
+  scenario "lint-$s" 15 1 "$SHADERCHECK" lint --no-config "$TMP/c/$s.frag"
+  grep -q "beyond the linter's limits" "$TMP/out/lint-$s.log" || fail "lint-$s: no message saying why"
+  { echo "shaders: {vertex: $S/basic_lighting.vert, fragment: $TMP/c/$s.frag}"; echo "golden: $G/basic-lit-faces.png"; } \
+    >"$TMP/c/$s-case.yaml"
+  scenario "run-$s" 20 1 "$SHADERCHECK" run "$TMP/c/$s-case.yaml" --timeout 10 --json "$TMP/out/$s.json"
+  [ -s "$TMP/out/$s.json" ] || fail "run-$s: no JSON report"
+done
+# An #include or a linked shader that leads outside the checked folder: refused by
+# path, its lines never printed (a pull request must not print another file).
+mkdir -p "$TMP/outside" "$TMP/c/tree/sub"
+echo "float leaked_SECRET_MARKER_7f3a = 1.0;" >"$TMP/outside/secret.glsl"
+printf '#version 330 core\n#include "../../../outside/secret.glsl"\nout vec4 F;\nvoid main() { F = vec4(1.0); }\n' \
+  >"$TMP/c/tree/sub/inc.frag"
+ln -s "$TMP/outside/secret.glsl" "$TMP/c/tree/linked.frag"
+ln -s / "$TMP/c/tree/root-link"  # a folder link: not followed
+scenario include-outside 15 1 "$SHADERCHECK" lint --no-config "$TMP/c/tree/sub/inc.frag"
+grep -q "resolves outside the shader's folder" "$TMP/out/include-outside.log" || fail "include-outside: not refused"
+scenario link-outside 15 "1 2" "$SHADERCHECK" lint --no-config "$TMP/c/tree"
+grep -q "a link to a file outside" "$TMP/out/link-outside.log" || fail "link-outside: not refused"
+for n in include-outside link-outside; do
+  if grep -q SECRET_MARKER "$TMP/out/$n.log"; then fail "$n: the other file's contents were printed"; fi
+done
 echo "ok: every hostile scenario"

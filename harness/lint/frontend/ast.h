@@ -154,6 +154,9 @@ struct SyntaxTree {
   TranslationUnit unit;
   Diagnostics diagnostics;  // syntax errors and preprocessor problems (rule "syntax"), expanded-text lines, no file
   bool complete = true;     // no syntax error: every declaration and statement is in the tree
+  // The input hit a limit (nesting, macro expansion): such text is not handed to
+  // glslang either, whose recursive traversals and preprocessor have no bound.
+  bool beyond_limits = false;
   int version = 0;          // #version (0 when absent: parsed as 330 core)
   std::string profile;
 

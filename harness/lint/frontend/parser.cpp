@@ -97,6 +97,7 @@ void Parser::syntax_error(Loc at, const std::string& message) {
 }
 
 void Parser::too_deep(Loc at) {
+  tree_.beyond_limits = true;
   if (bail_) return;
   syntax_error(at, "nested more than " + std::to_string(kMaxNesting) +
                        " levels deep: the linter skips the rest of this declaration");
@@ -312,6 +313,7 @@ std::unique_ptr<SyntaxTree> parse_glsl(const glsl::LexedText& lexed, const Parse
   Preprocessed pre = preprocess(lexed, v.number, v.profile);
   tree->diagnostics = std::move(pre.diagnostics);
   tree->complete = pre.complete;
+  tree->beyond_limits = !pre.complete;
   Parser parser(std::move(pre.tokens), options, *tree);
   parser.run();
   return tree;
