@@ -6,6 +6,7 @@
 
 #include "core/text_util.h"
 #include "image/compare.h"
+#include "lint/source.h"
 #include "render/scene.h"
 #include "render/uniform_binder.h"
 #include "run/vertex_inputs.h"
@@ -44,10 +45,42 @@ bool draw_case(Renderer& renderer, const CaseSpec& spec, const MainSources& main
         return false;
       }
     }
+    // `#include` is expanded the way lint expands it (lint/source.h: one resolver,
+    // the same folder rule), so a shader that lints clean with an include also draws.
+    lint::SourceText expanded[2];
+    bool has_include[2] = {false, false};
+    {
+      int i = 0;
+      for (ShaderSource* s : {&vs, &fs_src}) {
+        if (s->text.find("include") != std::string::npos) {
+          lint::load_source_text(s->path, s->text, {}, expanded[i]);
+          has_include[i] = expanded[i].files.size() > 1 || !expanded[i].diagnostics.empty();
+          if (!expanded[i].diagnostics.empty()) {
+            r.diagnostics.insert(r.diagnostics.end(), expanded[i].diagnostics.begin(), expanded[i].diagnostics.end());
+            r.verdict = Verdict::compile_error;
+            r.message = "the shaders of '" + obj.name + "' do not compile (an #include cannot be expanded)";
+            return false;
+          }
+          if (has_include[i]) s->text = expanded[i].text;
+        }
+        ++i;
+      }
+    }
     r.phases.load += ms_since(t0);
     auto t1 = Clock::now();
     ProgramBuild build = renderer.build(vs, fs_src);
     r.phases.build += ms_since(t1);
+    // The compiler saw the expanded text: put its lines back on the files they came from.
+    for (int i = 0; i < 2; ++i) {
+      if (!has_include[i]) continue;
+      const std::string& path = i == 0 ? vs.path : fs_src.path;
+      for (Diagnostic& d : build.diagnostics) {
+        if (d.file != path || d.line <= 0) continue;
+        const lint::Origin o = expanded[i].origin(d.line);
+        d.file = expanded[i].files[static_cast<size_t>(o.file)];
+        d.line = o.line;
+      }
+    }
     r.diagnostics.insert(r.diagnostics.end(), build.diagnostics.begin(), build.diagnostics.end());
     if (build.status != ProgramBuild::Status::ok) {
       bool compile = build.status == ProgramBuild::Status::compile_error;

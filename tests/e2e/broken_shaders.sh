@@ -28,3 +28,18 @@ check materials/materials-gold.yaml hardcoded_shininess.frag fail 1
 check materials/materials-emerald-away.yaml hardcoded_shininess.frag fail 1
 # The reference shader itself, given explicitly, still passes.
 check specular/specular-highlight.yaml ../../../shaders/specular.frag pass 0
+
+# #include: run expands it as lint does (one resolver), and a missing one is the same
+# located message in both.
+mkdir -p "$TMP/inc"
+{ head -n 1 "$SOURCE_DIR/shaders/specular.frag"; echo '#include "part.glsl"'; tail -n +2 "$SOURCE_DIR/shaders/specular.frag"; } \
+  >"$TMP/inc/s.frag"
+echo 'const float kUnused = 1.0;' >"$TMP/inc/part.glsl"
+expect_status 0 "$SHADERCHECK" run "$SOURCE_DIR/cases/specular/specular-highlight.yaml" --fragment "$TMP/inc/s.frag"
+expect_status 0 "$SHADERCHECK" lint --no-config "$TMP/inc/s.frag"
+rm "$TMP/inc/part.glsl"
+expect_status 1 "$SHADERCHECK" run "$SOURCE_DIR/cases/specular/specular-highlight.yaml" --fragment "$TMP/inc/s.frag"
+expect_output "s.frag:2:10: error: cannot find include file 'part.glsl'"
+expect_status 1 "$SHADERCHECK" lint --no-config "$TMP/inc/s.frag"
+expect_output "s.frag:2:10: error: cannot find include file 'part.glsl'"
+echo "ok: #include the same in run and lint"
