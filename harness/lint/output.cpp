@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/github.h"
 #include "core/digest.h"
 #include "core/text_util.h"
 #include "lint/rule_registry.h"
@@ -253,27 +254,6 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
   json doc = {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"}, {"version", "2.1.0"},
               {"runs", json::array({run})}};
   return doc.dump(2) + "\n";
-}
-
-std::string github_escape_data(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '%') out += "%25";
-    else if (c == '\r') out += "%0D";
-    else if (c == '\n') out += "%0A";
-    else out += c;
-  }
-  return out;
-}
-
-std::string github_escape_property(const std::string& s) {
-  std::string out;
-  for (char c : github_escape_data(s)) {
-    if (c == ':') out += "%3A";
-    else if (c == ',') out += "%2C";
-    else out += c;
-  }
-  return out;
 }
 
 std::string format_github(const LintResult& r, const ReportOptions& o) {

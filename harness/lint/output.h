@@ -45,9 +45,6 @@ std::string format_junit(const LintResult& r, const ReportOptions& options);
 // --list-rules: "text" (aligned columns), "markdown" (the README table) or "json".
 bool format_rule_list(const std::string& format, std::string& out);
 
-// GitHub workflow-command escaping: data escapes % CR LF; properties also : and ,.
-std::string github_escape_data(const std::string& s);
-std::string github_escape_property(const std::string& s);
 
 // `path` relative to `root` when it lies inside it, else absolute; '/' separated.
 std::string relative_to(const std::string& path, const std::string& root);

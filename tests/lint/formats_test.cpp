@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/github.h"
 #include "lint/output.h"
 #include "lint/rule_registry.h"
 
