@@ -11,16 +11,6 @@
 
 namespace sc {
 
-ImageFormat image_format_of(const std::string& path) {
-  auto dot = path.rfind('.');
-  if (dot == std::string::npos) return ImageFormat::unknown;
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == "png") return ImageFormat::png;
-  if (ext == "exr") return ImageFormat::exr;
-  return ImageFormat::unknown;
-}
-
 bool read_image(const std::string& path, Image& out, std::string& error) {
   std::string why;
   const ImageModuleApi* api = image_module(why);

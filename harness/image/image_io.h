@@ -4,6 +4,7 @@
 //  - an EXR holds the float render as it is, NaN and Inf included, 32-bit float,
 //    with no time stamp, so the same render always gives the same bytes.
 #pragma once
+#include <cctype>
 #include <string>
 
 #include "core/image.h"
@@ -11,7 +12,17 @@
 namespace sc {
 
 enum class ImageFormat { png, exr, unknown };
-ImageFormat image_format_of(const std::string& path);
+// By extension, case-insensitively. Inline: the image module (oiio_module.cpp),
+// which links no sc library, uses it too.
+inline ImageFormat image_format_of(const std::string& path) {
+  auto dot = path.rfind('.');
+  if (dot == std::string::npos) return ImageFormat::unknown;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "png") return ImageFormat::png;
+  if (ext == "exr") return ImageFormat::exr;
+  return ImageFormat::unknown;
+}
 
 // The largest image read: the largest case (4096x4096, the case loader's limit).
 inline constexpr long long kMaxImagePixels = 4096LL * 4096LL;

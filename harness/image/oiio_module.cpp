@@ -18,16 +18,6 @@
 namespace sc {
 namespace {
 
-ImageFormat format_of(const std::string& path) {
-  auto dot = path.rfind('.');
-  if (dot == std::string::npos) return ImageFormat::unknown;
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == "png") return ImageFormat::png;
-  if (ext == "exr") return ImageFormat::exr;
-  return ImageFormat::unknown;
-}
-
 // The float OpenImageIO gives for each 8-bit code when it decodes a PNG.
 void module_byte_to_float_table(float out[256]) {
   unsigned char codes[256];
@@ -98,7 +88,7 @@ bool module_read_image(const std::string& path, Image& out, std::string& error) 
 }
 
 bool module_write_image(const std::string& path, const Image& img, std::string& error) {
-  ImageFormat fmt = format_of(path);
+  ImageFormat fmt = image_format_of(path);
   if (fmt == ImageFormat::unknown) {
     error = "cannot write " + path + ": use a .png or .exr file name";
     return false;
