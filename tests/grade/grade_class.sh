@@ -8,7 +8,7 @@ before=$(cd "$SOURCE_DIR" && cat golden/*.png shaders/* cases/*/*.yaml | md5sum)
 
 start=$(date +%s.%N)
 expect_status 0 "$SHADERCHECK" grade "$TMP/lab/lab09-test.yaml" --submissions "$TMP/lab/class" --out "$TMP/grades" \
-  --jobs 2 --timeout 5  # room for a loaded machine: the hung one still costs only 5 s
+  --jobs 2 --timeout 2
 end=$(date +%s.%N)
 expect_output "graded 15 submissions"
 expect_output "timeout: 05-runs-forever / specular-highlight"   # plain progress lines when not a terminal
@@ -48,7 +48,7 @@ assert any(t.startswith("basic_lighting.frag:20:27: error:") for t in comp), com
 assert case("03-link-error", "basic-lit-away")["verdict"] == "link_error"
 for c in ("specular-highlight", "specular-oblique"):
     t = case("05-runs-forever", c)
-    assert t["verdict"] == "timeout" and 5000 <= t["time_ms"] < 6000, t
+    assert t["verdict"] == "timeout" and 2000 <= t["time_ms"] < 3000, t
     assert case("04-reflect-sign", c)["verdict"] == "fail" and 0 < case("04-reflect-sign", c)["points"] < 2
     assert case("09-starter", c)["category"] == "blank" and case("09-starter", c)["points"] == 0
 assert case("04-reflect-sign", "specular-highlight")["category"] == "darker"
