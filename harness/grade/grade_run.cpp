@@ -359,8 +359,8 @@ int run_grade(const GradeOptions& opt, std::ostream& out, std::ostream& err) {
                         // Under a tight address-space limit some drivers (Mesa's EGL on
                         // Debian sid) stall instead of failing: name both limits.
                         ? "the time limit (" + format_seconds(timeout) + ") or the memory limit (" +
-                              std::to_string(memory) + " MiB) is too low for the lab's own shaders: raise --timeout "
-                              "or --memory-limit"
+                              std::to_string(memory) + " MiB) is too low for the lab's own shaders: raise --memory-limit "
+                              "or --timeout"
                         : "the time limit (" + format_seconds(timeout) + ") is too short for the lab's own shaders: "
                                                                         "raise --timeout";
           problem = "the reference shaders of case '" + checks[k].graded->spec.name + "' do not render under the "

@@ -85,7 +85,12 @@ for g in dev-zero fifo huge; do
   grep -q "case-golden-unreadable" "$TMP/out/golden-$g-run.log" || fail "golden-$g: the golden is not blamed"
   scenario "golden-$g-verify" 15 1 "$SHADERCHECK" verify-golden "$TMP/c/$g.yaml"
 done
-grep -q "20000x20000 pixels, over the limit" "$TMP/out/golden-huge-run.log" || fail "huge golden: no size message"
+# Our pixel budget's message; OpenImageIO 3 (Debian sid) may refuse the header first with its
+# own, which still blames the golden (checked above): then say so rather than fail.
+if ! grep -q "20000x20000 pixels, over the limit" "$TMP/out/golden-huge-run.log"; then
+  grep -q "case-golden-unreadable" "$TMP/out/golden-huge-run.log" || fail "huge golden: no size message"
+  echo "note: huge golden refused by the image library's own check: $(grep -m1 'cannot read image' "$TMP/out/golden-huge-run.log" | cut -c1-160)"
+fi
 
 # A shader that is a link to the process's environment: refused, never quoted.
 ln -s /proc/self/environ "$TMP/environ.frag"
