@@ -100,31 +100,6 @@ std::string format_json(const LintResult& r) {
   return doc.dump(2) + "\n";
 }
 
-std::string find_repository_root() {
-  if (const char* ws = std::getenv("GITHUB_WORKSPACE"))
-    if (*ws) return ws;
-  char buf[PATH_MAX];
-  if (!::getcwd(buf, sizeof buf)) return ".";
-  std::string cwd = buf, d = buf;
-  while (true) {
-    struct stat st;
-    if (::stat((d + "/.git").c_str(), &st) == 0) return d;
-    if (d == "/" || d.empty()) break;
-    size_t slash = d.rfind('/');
-    d = slash == 0 ? "/" : d.substr(0, slash);
-  }
-  return cwd;
-}
-
-std::string relative_to(const std::string& path, const std::string& root) {
-  char buf[PATH_MAX];
-  std::string abs = ::realpath(path.c_str(), buf) ? std::string(buf) : path;
-  std::string r = ::realpath(root.c_str(), buf) ? std::string(buf) : root;
-  if (!r.empty() && r.back() != '/') r += '/';
-  if (abs.compare(0, r.size(), r) == 0) return abs.substr(r.size());
-  return abs;
-}
-
 namespace {
 
 std::string uri_encode(const std::string& s) {
@@ -153,7 +128,7 @@ const char* sarif_level(Severity s) {
 }  // namespace
 
 std::string format_sarif(const LintResult& r, const ReportOptions& o) {
-  std::string root = o.root.empty() ? find_repository_root() : o.root;
+  std::string root = o.root.empty() ? github_root() : o.root;
   char buf[PATH_MAX];
   std::string abs_root = ::realpath(root.c_str(), buf) ? std::string(buf) : root;
   if (abs_root.empty() || abs_root.back() != '/') abs_root += '/';
@@ -174,7 +149,7 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
   // Every location has a region (code scanning places none without one): a
   // diagnostic with no line of its own points at line 1 (its message says so).
   auto location = [&](const Diagnostic& d) {
-    std::string rel = relative_to(d.file, abs_root);
+    std::string rel = path_relative_to(d.file, abs_root);
     json artifact;
     if (!rel.empty() && rel[0] == '/') artifact = {{"uri", "file://" + uri_encode(rel)}};
     else artifact = {{"uri", uri_encode(rel)}, {"uriBaseId", "%SRCROOT%"}};
@@ -202,7 +177,7 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
       }
       if (at != std::string::npos) line_text = trim(src->second.substr(at, src->second.find('\n', at) - at));
     }
-    std::string key = rule + '\0' + relative_to(d.file, abs_root) + '\0' + line_text;
+    std::string key = rule + '\0' + path_relative_to(d.file, abs_root) + '\0' + line_text;
     key += '\0' + std::to_string(occurrences[key]++);
     return digest_of(key.data(), key.size()).hex();
   };
@@ -257,14 +232,14 @@ std::string format_sarif(const LintResult& r, const ReportOptions& o) {
 }
 
 std::string format_github(const LintResult& r, const ReportOptions& o) {
-  std::string root = o.root.empty() ? find_repository_root() : o.root;
+  std::string root = o.root.empty() ? github_root() : o.root;
   std::string out;
   for (const auto& d : r.diagnostics) {
     const char* cmd = d.severity == Severity::error ? "error" : d.severity == Severity::warning ? "warning" : "notice";
     out += "::";
     out += cmd;
     std::vector<std::string> props;
-    if (!d.file.empty()) props.push_back("file=" + github_escape_property(relative_to(d.file, root)));
+    if (!d.file.empty()) props.push_back("file=" + github_escape_property(path_relative_to(d.file, root)));
     if (d.line > 0) props.push_back("line=" + std::to_string(d.line));
     if (d.line > 0 && d.column > 0) props.push_back("col=" + std::to_string(d.column));
     if (!d.rule.empty()) props.push_back("title=" + github_escape_property("shadercheck " + d.rule));

@@ -46,8 +46,4 @@ std::string format_junit(const LintResult& r, const ReportOptions& options);
 bool format_rule_list(const std::string& format, std::string& out);
 
 
-// `path` relative to `root` when it lies inside it, else absolute; '/' separated.
-std::string relative_to(const std::string& path, const std::string& root);
-std::string find_repository_root();
-
 }  // namespace sc::lint

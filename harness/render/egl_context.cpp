@@ -32,7 +32,7 @@ struct EglApi {
   PFNEGLCREATECONTEXTPROC CreateContext = nullptr;
   PFNEGLDESTROYCONTEXTPROC DestroyContext = nullptr;
   PFNEGLMAKECURRENTPROC MakeCurrent = nullptr;
-  // Client extensions. eglGetProcAddress answers a stub for any name, so these
+  // Client extensions. eglGetProcAddress answers a dispatch function for any name, so these
   // are fetched only when client_extensions advertises them (else null).
   PFNEGLGETPLATFORMDISPLAYEXTPROC GetPlatformDisplayEXT = nullptr;  // EGL_EXT_platform_base
   PFNEGLQUERYDEVICESEXTPROC QueryDevicesEXT = nullptr;              // EGL_EXT_device_enumeration

@@ -27,7 +27,7 @@ class GlContext {
 
   // The entry point `name` ("glCreateShader") of this context's GL, or null.
   // A non-null answer proves nothing: OSMesaGetProcAddress and eglGetProcAddress
-  // return a dispatch stub even for names that do not exist. Trust an entry point
+  // return a dispatch function even for names that do not exist. Trust an entry point
   // only once the GL version or extension that provides it is known to be there
   // (open_gl_context checks for 3.3; gl_functions.h lists only 3.3 core entries).
   virtual GlProc proc(const char* name) const = 0;

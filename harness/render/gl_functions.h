@@ -5,7 +5,7 @@
 // a direct glFoo() call would not link, which keeps this table the only way in).
 //
 // Every entry is core in OpenGL 3.3 or earlier, the version open_gl_context
-// checks before anyone loads this table. GetProcAddress returns a non-null stub
+// checks before anyone loads this table. GetProcAddress returns a non-null dispatch function
 // even for names the implementation lacks, so a later-version or extension
 // entry must not be added here without a version/extension check before its use.
 #pragma once

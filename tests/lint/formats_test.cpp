@@ -181,8 +181,8 @@ TEST(Formats, RuleListMarkdownHasEveryRule) {
 }
 
 TEST(Formats, RelativeTo) {
-  EXPECT_EQ(relative_to("/nonexistent-root/a/b.frag", "/nonexistent-root"), "a/b.frag");
-  EXPECT_EQ(relative_to("/elsewhere/b.frag", "/nonexistent-root"), "/elsewhere/b.frag");
+  EXPECT_EQ(path_relative_to("/nonexistent-root/a/b.frag", "/nonexistent-root"), "a/b.frag");
+  EXPECT_EQ(path_relative_to("/elsewhere/b.frag", "/nonexistent-root"), "/elsewhere/b.frag");
 }
 
 }  // namespace
