@@ -12,6 +12,8 @@ endfunction()
 
 sc_unit_test(unit_case_loader_test case_loader_test.cpp)
 target_link_libraries(unit_case_loader_test PRIVATE sc_cases sc_core GTest::gtest_main)
+sc_unit_test(unit_find_case_files_test find_case_files_test.cpp)
+target_link_libraries(unit_find_case_files_test PRIVATE sc_cases sc_core GTest::gtest_main)
 
 sc_unit_test(unit_uniform_binder_test uniform_binder_test.cpp)
 target_link_libraries(unit_uniform_binder_test PRIVATE sc_binding sc_cases sc_core GTest::gtest_main)
