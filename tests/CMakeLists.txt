@@ -35,11 +35,20 @@ add_test(NAME architecture.include_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
                                                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.include_order PROPERTIES LABELS unit)
 
-# A short libFuzzer run over every parser of untrusted input, under ASan and UBSan
-# (scripts/fuzz builds build-fuzz/ with clang). Inputs that once crashed are seeds
-# in tests/fuzz/corpus/, so this is also their regression test.
-add_test(NAME fuzz.short COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --short)
-set_tests_properties(fuzz.short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400 LABELS fuzz RUN_SERIAL TRUE)
+# Every fuzz target over its seeds and the inputs that once failed (tests/fuzz/corpus/),
+# replayed through this build without libFuzzer: the regression test of what fuzzing
+# found. Searching for new inputs under ASan and UBSan is scripts/fuzz's (its clang
+# build of every library cost 10 minutes of each CI run; docs/SECURITY.md "Fuzzing").
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cmake)
+add_library(sc_fuzz_replay_main OBJECT fuzz/replay_main.cpp)
+function(sc_fuzz_replay name)
+  add_executable(replay_${name} fuzz/${name}.cpp $<TARGET_OBJECTS:sc_fuzz_replay_main>)
+  target_link_libraries(replay_${name} PRIVATE ${ARGN})
+  set_target_properties(replay_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-replay)
+endfunction()
+sc_fuzz_targets(sc_fuzz_replay)
+add_test(NAME fuzz.replay COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --replay ${CMAKE_BINARY_DIR}/fuzz-replay)
+set_tests_properties(fuzz.replay PROPERTIES TIMEOUT 600 LABELS fuzz)
 
 # Where users look: the HTML report in headless chromium, CI and editor wiring, and
 # the installed package (install prefix + find_package, the .deb). A test whose tool
