@@ -21,6 +21,7 @@ add_library(sc_lint STATIC
   glslang_child.cpp
   rule.cpp
   ast_util.cpp
+  value_flow.cpp
   interface.cpp
   rule_registry.cpp
   suppress.cpp

@@ -245,4 +245,13 @@ bool any_expr(const Expr* e, const std::function<bool(const Expr&)>& pred) {
   return found;
 }
 
+bool same_expr(const Expr* a, const Expr* b) {
+  if (!a || !b || a->kind != b->kind || a->op != b->op || a->text != b->text || a->symbol != b->symbol ||
+      a->args.size() != b->args.size())
+    return false;
+  for (size_t i = 0; i < a->args.size(); ++i)
+    if (!same_expr(a->args[i], b->args[i])) return false;
+  return true;
+}
+
 }  // namespace sc::lint

@@ -71,6 +71,9 @@ const Symbol* find_global(const TranslationUnit& unit, const std::string& name, 
 // The interface block named `block` (its type name) with one of `storages`, or null.
 const Symbol* find_block(const TranslationUnit& unit, const std::string& block, std::initializer_list<Storage> storages);
 
+// True when `a` and `b` are the same expression: same shape, operators, names and symbols.
+bool same_expr(const Expr* a, const Expr* b);
+
 // True when `e` or anything below it satisfies `pred`.
 bool any_expr(const Expr* e, const std::function<bool(const Expr&)>& pred);
 

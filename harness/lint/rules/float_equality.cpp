@@ -2,7 +2,8 @@
 // are almost never exactly equal to what they are compared with: a sum, a product, a length,
 // a dot product, a local assigned one of those. Comparing an input, a uniform, a texel or a
 // constant with a constant (`if (mode == 1.0)`, `alpha == 0.0`, `depth != -1.0`) is how
-// shaders test flags, keys and sentinels, whose values are exact: not reported.
+// shaders test flags, keys and sentinels, whose values are exact: not reported; nor is a
+// local compared with a constant it is also assigned (a "was it set" test).
 #include <map>
 
 #include "core/rule_ids.h"
@@ -57,6 +58,22 @@ class Computed {
     }
   }
 
+  // True when `e` is (a component of) a local that is also given the constant `c` somewhere:
+  // `vec3 p = vec3(0.0); ... if (p.x != 0.0)` asks whether a branch assigned it, which is exact.
+  bool sentinel_test(const Expr* e, const Expr* c) const {
+    double k;
+    if (!constant_value(c, k)) return false;
+    while (e && (e->kind == ExprKind::swizzle || e->kind == ExprKind::index)) e = e->args[0];
+    if (!e || e->kind != ExprKind::name || !e->symbol || e->symbol->kind != SymbolKind::local) return false;
+    auto it = defs_.find(e->symbol->id);
+    if (it == defs_.end()) return false;
+    for (const Expr* d : it->second)
+      if (d->value)
+        for (double v : d->value->v)
+          if (v == k) return true;
+    return false;
+  }
+
  private:
   std::map<int, std::vector<const Expr*>> defs_;
 };
@@ -84,6 +101,7 @@ class FloatEquality : public Rule {
       if (e.kind != ExprKind::binary || (e.op != Op::eq && e.op != Op::ne)) return true;
       if (!floating(e.args[0]) && !floating(e.args[1])) return true;
       if (!computed(e.args[0]) && !computed(e.args[1])) return true;
+      if (computed.sentinel_test(e.args[0], e.args[1]) || computed.sentinel_test(e.args[1], e.args[0])) return true;
       out.add(unit, e.loc,
               std::string("floating-point comparison with '") + op_text(e.op) +
                   "' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. "

@@ -14,6 +14,7 @@
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
 #include "lint/rules/rules.h"
+#include "lint/value_flow.h"
 
 namespace sc::lint {
 namespace {
@@ -42,19 +43,31 @@ bool non_negative(const Expr* e) {
   return false;
 }
 
-// The values of locals as the walk reaches them: why each may be negative ("" when it may not).
-using State = std::map<int, Reason>;
-
-class Walker {
+// Why a value may be negative, followed through the function's locals.
+class Walker : public ValueFlow {
  public:
-  Walker(const StageUnit& unit, const TranslationUnit& ast, Findings& out) : unit_(unit), ast_(ast), out_(out) {}
-
-  void function(const FunctionDecl& f) {
-    State s;
-    stmt(f.body, s);
-  }
+  Walker(const StageUnit& unit, const TranslationUnit& ast, Findings& out) : ValueFlow(ast), unit_(unit), out_(out) {}
 
  private:
+  std::string value_of(const Expr* e, const State& s) const override { return negative(e, s); }
+
+  std::string updated(const Expr& update, const Expr* target, const State& s) const override {
+    switch (update.op) {
+      case Op::sub_assign: case Op::pre_dec: case Op::post_dec:
+        return "a difference";
+      case Op::add_assign: case Op::mul_assign: case Op::div_assign: {
+        Reason r = negative(target, s);
+        return r.empty() ? negative(update.args[1], s) : r;
+      }
+      default:
+        return negative(target, s);  // ++, %=, shifts...: what it held
+    }
+  }
+
+  void at_call(const Expr& e, const State& s) override {
+    if (is_builtin_call(e, "pow") && e.args.size() == 2 && !e.value) check(e, s);
+  }
+
   Reason negative(const Expr* e, const State& s, int depth = 0) const {
     if (!e || depth > 32) return "";
     if (e->value) {
@@ -75,13 +88,22 @@ class Walker {
       case ExprKind::binary:
         switch (e->op) {
           case Op::sub: {
-            // 1.0 - max(x, 0.0) (Schlick's form): negative only for x above 1, which the
-            // authors mean to exclude; any other difference may be negative.
+            // 1.0 - x (Schlick's 1.0 - cosTheta): negative only for x above 1, which a cosine, a
+            // clamped value or a parameter holding one is not; a length or a sum may be.
             double c;
-            if (constant_value(e->args[0], c) && c >= 1 && non_negative(e->args[1])) return "";
+            if (constant_value(e->args[0], c) && c >= 1 && !may_exceed_one(e->args[1])) return "";
+            if (guarded(e->args[0], e->args[1])) return "";  // inside if (a >= b): a - b >= 0
             return "a difference";
           }
-          case Op::add: case Op::mul: case Op::div: {
+          case Op::add: {
+            // r.z + 1.0 with r a unit direction (a sphere map's m): a component is >= -1.
+            double c;
+            for (int k = 0; k < 2; ++k)
+              if (constant_value(e->args[k], c) && c >= 1 && unit_component(e->args[1 - k], s)) return "";
+            Reason a = negative(e->args[0], s, depth + 1);
+            return a.empty() ? negative(e->args[1], s, depth + 1) : a;
+          }
+          case Op::mul: case Op::div: {
             Reason a = negative(e->args[0], s, depth + 1);
             return a.empty() ? negative(e->args[1], s, depth + 1) : a;
           }
@@ -100,6 +122,26 @@ class Walker {
       default:
         return "";
     }
+  }
+
+  static bool may_exceed_one(const Expr* x) {
+    return is_call(x, {"length", "distance", "exp", "exp2"}) ||
+           (x->kind == ExprKind::binary && (x->op == Op::add || x->op == Op::mul || x->op == Op::div));
+  }
+
+  // One component of a direction vector (normalize(), reflect(): unit length when its inputs are).
+  bool unit_component(const Expr* x, const State& s) const {
+    return x->kind == ExprKind::swizzle && x->swizzle.size() == 1 && negative(x->args[0], s) == "a direction vector";
+  }
+
+  // True inside an if whose condition says a >= b (or a > b, b <= a, b < a).
+  bool guarded(const Expr* a, const Expr* b) const {
+    for (const Expr* c : holding()) {
+      if (c->kind != ExprKind::binary) continue;
+      if ((c->op == Op::ge || c->op == Op::gt) && same_expr(c->args[0], a) && same_expr(c->args[1], b)) return true;
+      if ((c->op == Op::le || c->op == Op::lt) && same_expr(c->args[0], b) && same_expr(c->args[1], a)) return true;
+    }
+    return false;
   }
 
   Reason call(const Expr& e, const State& s, int depth) const {
@@ -125,124 +167,21 @@ class Walker {
     return "";
   }
 
-  void assign(const Expr* target, Reason value, State& s, bool whole) {
-    const Expr* n = base_name(target);
-    if (!n || !n->symbol || n->symbol->kind != SymbolKind::local) return;
-    int id = n->symbol->id;
-    // A write to one component keeps what the others may hold.
-    if (!whole && value.empty() && s.count(id)) return;
-    s[id] = value;
-  }
-
-  void expr(const Expr* e, State& s) {
-    if (!e) return;
-    switch (e->kind) {
-      case ExprKind::assign: {
-        expr(e->args[1], s);
-        expr_in_target(e->args[0], s);
-        const bool whole = e->args[0]->kind == ExprKind::name;
-        if (e->op == Op::assign) {
-          assign(e->args[0], negative(e->args[1], s), s, whole);
-        } else if (e->op == Op::sub_assign) {
-          assign(e->args[0], "a difference", s, whole);
-        } else if (e->op == Op::add_assign || e->op == Op::mul_assign || e->op == Op::div_assign) {
-          Reason r = negative(e->args[0], s);
-          assign(e->args[0], r.empty() ? negative(e->args[1], s) : r, s, whole);
-        }
-        return;
-      }
-      case ExprKind::unary:
-      case ExprKind::postfix:
-        expr(e->args[0], s);
-        if (e->op == Op::pre_dec || e->op == Op::post_dec) assign(e->args[0], "a difference", s, true);
-        return;
-      case ExprKind::call: {
-        for (const Expr* a : e->args) expr(a, s);
-        if (is_builtin_call(*e, "pow") && e->args.size() == 2 && !e->value) check(*e, s);
-        std::vector<bool> writes = written_arguments(ast_, *e);
-        for (size_t i = 0; i < writes.size(); ++i)
-          if (writes[i]) assign(e->args[i], "", s, true);  // an out argument: its range is the callee's
-        return;
-      }
-      default:
-        for (const Expr* a : e->args) expr(a, s);
-        return;
-    }
-  }
-
-  void expr_in_target(const Expr* e, State& s) {
-    if (e && e->kind == ExprKind::index) expr(e->args[1], s);
-    if (e && !e->args.empty() && e->kind != ExprKind::name) expr_in_target(e->args[0], s);
-  }
-
   void check(const Expr& pow, const State& s) {
     const Expr* base = pow.args[0];
     if (base->type.is_error()) return;  // an unknown base proves nothing either way
     Reason why = negative(base, s);
     if (why.empty() || !reported_.insert({pow.loc.line, pow.loc.column}).second) return;
     std::string what = base->kind == ExprKind::name ? "'" + base->text + "' (" + why + ")" : why;
+    // pow(x, 2.0) squares a value whose sign is part of the formula: clamping it would be wrong.
+    double y;
+    const bool square = constant_value(pow.args[1], y) && y == 2.0;
     out_.add(unit_, pow.loc,
-             "pow() base may be negative: it is " + what +
-                 " and nothing clamps it (the result is undefined for x < 0); clamp it, e.g. pow(max(x, 0.0), y)");
-  }
-
-  static State merge(const State& a, const State& b) {
-    State m = a;
-    for (const auto& [id, r] : b)
-      if (!r.empty() && m[id].empty()) m[id] = r;
-    return m;
-  }
-
-  void stmt(const Stmt* st, State& s) {
-    if (!st) return;
-    switch (st->kind) {
-      case StmtKind::declaration:
-        for (const VarInit& v : st->vars) {
-          expr(v.init, s);
-          if (v.symbol && v.symbol->kind == SymbolKind::local) s[v.symbol->id] = v.init ? negative(v.init, s) : "";
-        }
-        return;
-      case StmtKind::compound:
-        for (const Stmt* c : st->stmts) stmt(c, s);
-        return;
-      case StmtKind::if_: {
-        expr(st->expr, s);
-        State then_state = s, else_state = s;
-        stmt(st->body, then_state);
-        stmt(st->else_, else_state);
-        s = merge(then_state, else_state);
-        return;
-      }
-      case StmtKind::for_:
-      case StmtKind::while_:
-      case StmtKind::do_: {
-        if (st->kind == StmtKind::for_) stmt(st->init, s);
-        // Twice: a value the body assigns reaches the next iteration's reads.
-        for (int pass = 0; pass < 2; ++pass) {
-          State body = s;
-          if (st->kind == StmtKind::while_ && st->init) stmt(st->init, body);
-          expr(st->expr, body);
-          stmt(st->body, body);
-          expr(st->step, body);
-          s = merge(s, body);
-        }
-        return;
-      }
-      case StmtKind::switch_: {
-        expr(st->expr, s);
-        State body = s;
-        for (const Stmt* c : st->stmts) stmt(c, body);
-        s = merge(s, body);
-        return;
-      }
-      default:
-        expr(st->expr, s);
-        return;
-    }
+             "pow() base may be negative: it is " + what + " and nothing clamps it (the result is undefined for x < 0); " +
+                 (square ? "to square it, write x * x" : "clamp it, e.g. pow(max(x, 0.0), y)"));
   }
 
   const StageUnit& unit_;
-  const TranslationUnit& ast_;
   Findings& out_;
   std::set<std::pair<int, int>> reported_;
 };

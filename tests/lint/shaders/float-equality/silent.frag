@@ -36,5 +36,8 @@ void main()
     if (kHalf == 0.5) c.b = 0.9;
     if (int(TexCoords.x * 8.0) == 3) c.g = 0.9;
     if (texel.rgb == vec3(1.0)) c.r = 0.05;
+    vec3 hit = vec3(0.0);  // a "was it set" test: a branch assigns it, or it keeps the constant
+    if (TexCoords.x > 0.5) hit = vec3(TexCoords * 2.0, 1.0);
+    if (hit.x != 0.0 && hit.z != 0.0) c.g = 0.05;
     FragColor = vec4(c, 1.0);
 }

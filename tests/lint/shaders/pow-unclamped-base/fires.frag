@@ -93,6 +93,18 @@ float decrement(float a) {
     return pow(x, 2.0); // EXPECT: warning@:12 pow-unclamped-base "it is 'x' (a difference)"
 }
 
+float square_of_component(vec3 r) {
+    vec3 d = normalize(r);
+    return pow(d.x, 2.0); // EXPECT: warning@:12 pow-unclamped-base "pow() base may be negative: it is a direction vector and nothing clamps it (the result is undefined for x < 0); to square it, write x * x"
+}
+float one_minus_length(vec3 d) {
+    return pow(1.0 - length(d), 4.0); // EXPECT: warning@:12 pow-unclamped-base "it is a difference"
+}
+float guarded_the_other_way(float a, float b) {
+    if (a <= b) return pow(a - b, 3.0); // EXPECT: warning@:24 pow-unclamped-base "it is a difference"
+    return 0.0;
+}
+
 void main()
 {
     vec3 n = normalize(Normal);
@@ -105,6 +117,7 @@ void main()
                   one_branch_unclamped(v, r, n.x > 0.5) + difference(n.x, n.y) + negation(n.z) + sine(n.x) +
                   cosine_local(n.y) + direction(n).x + reflected(l, n).y + product_with_dot(v, r) + sum_with_dot(v, r) +
                   ternary(v, r, n.y > 0.5) + swizzled(v, r) + compound_minus(n.x) + compound_times(v, r) +
-                  loop_carried(v, r) + minimum(v, r) + constructor_of_difference(n.x, n.z).x + decrement(n.y);
+                  loop_carried(v, r) + minimum(v, r) + constructor_of_difference(n.x, n.z).x + decrement(n.y) +
+                  square_of_component(reflect(-l, n)) + one_minus_length(l) + guarded_the_other_way(n.x, n.y);
     FragColor = vec4(vec3(total), 1.0);
 }

@@ -50,6 +50,15 @@ float assigned_clamped_each_time(vec3 v, vec3 r) {
     return pow(x, 2.0);
 }
 vec3 clamped_vector(vec3 c) { return pow(max(c, vec3(0.0)), vec3(2.2)); }
+float schlick_of_cosine(float cosTheta) { return pow(1.0 - cosTheta, 5.0); }  // a cosine is <= 1
+float guarded_difference(float rnd, float threshold) {
+    if (rnd >= threshold && threshold < 1.0) return pow((rnd - threshold) / (1.0 - threshold), 16.0);
+    return 0.0;
+}
+float sphere_map(vec3 r) {
+    vec3 d = reflect(normalize(r), vec3(0.0, 0.0, 1.0));
+    return sqrt(pow(d.z + 1.0, 2.0));  // a unit vector's component is >= -1
+}
 
 void main()
 {
@@ -62,6 +71,6 @@ void main()
                   distance_based(lightPos, FragPos) + exponential(n.x) + gamma_of_texel().r + uniform_base() +
                   input_base() + parameter_base(n.y) + schlick(dot(n, v)) + schlick_clamped(dot(n, v)) +
                   smooth_step(n.z) + constant_base() + clamped_after_loop(v, r) + assigned_clamped_each_time(v, r) +
-                  clamped_vector(n).x;
+                  clamped_vector(n).x + schlick_of_cosine(dot(n, v)) + guarded_difference(n.x, 0.99) + sphere_map(v);
     FragColor = vec4(vec3(total), 1.0);
 }

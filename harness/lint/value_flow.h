@@ -1,0 +1,51 @@
+// What each local variable holds as a function runs, for the rules that judge a value
+// by where it came from (pow-unclamped-base: "may be negative"; unnormalized-direction:
+// "may not be unit length"). A rule says what an expression's value is (a word, "" when
+// nothing is known) and is called at every call with the locals' values at that point;
+// the walk follows assignments in order, joins the branches of an if, and runs a loop
+// body twice so that what one iteration assigns reaches the next one's reads.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lint/frontend/ast.h"
+
+namespace sc::lint {
+
+class ValueFlow {
+ public:
+  using State = std::map<int, std::string>;  // local symbol id -> its value's word
+
+  explicit ValueFlow(const TranslationUnit& ast) : ast_(ast) {}
+  virtual ~ValueFlow() = default;
+  void function(const FunctionDecl& f);
+
+ protected:
+  // The word for `e`'s value; "" when nothing is known.
+  virtual std::string value_of(const Expr* e, const State& s) const = 0;
+  // The word after a compound assignment (+=, -=, ...) or an increment/decrement of `target`.
+  virtual std::string updated(const Expr& update, const Expr* target, const State& s) const = 0;
+  // What a local holds after an if whose branches left `a` and `b` in it.
+  virtual std::string join(const std::string& a, const std::string& b) const { return a.empty() ? b : a; }
+  // Every call, after its arguments were walked, with the state before the call.
+  virtual void at_call(const Expr& call, const State& s) = 0;
+
+  const TranslationUnit& ast() const { return ast_; }
+  // The conditions known to hold where the walk is: those of the enclosing ifs' then branches,
+  // each && split into its parts.
+  const std::vector<const Expr*>& holding() const { return holding_; }
+
+ private:
+  void hold(const Expr* condition);
+  void assign(const Expr* target, const std::string& value, State& s, bool whole);
+  void expr(const Expr* e, State& s);
+  void expr_in_target(const Expr* e, State& s);
+  void stmt(const Stmt* st, State& s);
+  State merge(const State& a, const State& b) const;
+
+  const TranslationUnit& ast_;
+  std::vector<const Expr*> holding_;
+};
+
+}  // namespace sc::lint
