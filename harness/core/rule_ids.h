@@ -75,6 +75,7 @@ inline constexpr const char kCaseUniformUnbound[] = "case-uniform-unbound";
 inline constexpr const char kCaseValueType[] = "case-value-type";
 inline constexpr const char kSpotlightCutoffAngle[] = "spotlight-cutoff-angle";
 inline constexpr const char kTextureCoordinates[] = "texture-coordinates";
+inline constexpr const char kUnnormalizedDirection[] = "unnormalized-direction";
 
 // Assignments (grade/assignment_loader.cpp).
 inline constexpr const char kAssignmentSyntax[] = "assignment-syntax"; // not YAML

@@ -38,6 +38,7 @@ add_library(sc_lint STATIC
   rules/read_before_write.cpp
   rules/unused_uniform.cpp
   rules/reflect_light_direction.cpp
+  rules/unnormalized_direction.cpp
   rules/normal_matrix.cpp
   rules/vertex_input_location.cpp
   rules/interface_input_not_written.cpp

@@ -20,6 +20,7 @@ std::vector<std::unique_ptr<Rule>> make_all_rules() {
   r.push_back(make_unused_uniform_rule());
   // Lighting heuristics
   r.push_back(make_reflect_light_direction_rule());
+  r.push_back(make_unnormalized_direction_rule());
   r.push_back(make_spotlight_cutoff_angle_rule());
   r.push_back(make_normal_matrix_rule());
   r.push_back(make_vertex_input_location_rule());

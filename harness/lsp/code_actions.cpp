@@ -75,6 +75,44 @@ bool simple_operand(const std::vector<glsl::Token>& t, std::pair<size_t, size_t>
   return true;
 }
 
+// The argument of a call (dot(a, b), reflect(...)) that starts at token `at`, as a
+// token range; {at, at - 1} (empty) when `at` begins no argument of a call nearby.
+std::pair<size_t, size_t> argument_starting_at(const std::vector<glsl::Token>& t, size_t at) {
+  constexpr size_t kLookBack = 256;  // tokens: an argument list longer than that gets no fix
+  for (size_t c = at; c-- > 0 && at - c <= kLookBack;) {
+    if (t[c].kind != glsl::TokenKind::identifier || c + 1 >= t.size() || t[c + 1].text != "(") continue;
+    for (const auto& arg : call_arguments(t, c))
+      if (arg.first == at) return arg;
+  }
+  return {at, at - 1};
+}
+
+// The value of the one assignment to `name` before token `before` (`vec3 d = a - b;` or
+// `d = a - b;`) as a token range; empty when there is none or more than one, or it does
+// not end at a ';'.
+std::pair<size_t, size_t> only_assigned_value(const std::vector<glsl::Token>& t, const std::string& name, size_t before) {
+  std::pair<size_t, size_t> value{1, 0};
+  int found = 0;
+  for (size_t k = 0; k + 1 < before; ++k) {
+    if (t[k].text != name || t[k].kind != glsl::TokenKind::identifier) continue;
+    if (t[k + 1].text != "=" && t[k + 1].text != "+=" && t[k + 1].text != "-=" && t[k + 1].text != "*=" &&
+        t[k + 1].text != "/=")
+      continue;
+    if (++found > 1 || t[k + 1].text != "=") return {1, 0};
+    int depth = 0;
+    size_t end = k + 2;
+    for (; end < before; ++end) {
+      const std::string& x = t[end].text;
+      if (x == "(" || x == "[" || x == "{") ++depth;
+      if (x == ")" || x == "]" || x == "}") --depth;
+      if (depth < 0 || (depth == 0 && (x == ";" || x == ","))) break;
+    }
+    if (end >= before || t[end].text != ";" || end == k + 2) return {1, 0};
+    value = {k + 2, end - 1};
+  }
+  return value;
+}
+
 }  // namespace
 
 json fix_actions(const Document& doc, const json& diagnostics, Encoding e) {
@@ -127,6 +165,20 @@ json fix_actions(const Document& doc, const json& diagnostics, Encoding e) {
       const std::string m = source(doc.text, t, args[0]);
       out.push_back(action(doc, d, "Use the normal matrix: mat3(transpose(inverse(" + m + ")))",
                            {{t[args[0].first].begin, t[args[0].second].end, "transpose(inverse(" + m + "))"}}, true, e));
+    } else if (rule == rule_id::kUnnormalizedDirection) {
+      const auto arg = argument_starting_at(t, at);
+      if (arg.second < arg.first) continue;
+      const std::string v = source(doc.text, t, arg);
+      // A local set once: normalize it there, which fixes its other uses too.
+      const auto set = arg.first == arg.second ? only_assigned_value(t, v, at) : std::pair<size_t, size_t>{1, 0};
+      const bool at_set = set.first <= set.second;
+      if (at_set) {
+        const std::string value = source(doc.text, t, set);
+        out.push_back(action(doc, d, "Normalize '" + v + "' where it is set: normalize(" + value + ")",
+                             {{t[set.first].begin, t[set.second].end, "normalize(" + value + ")"}}, true, e));
+      }
+      out.push_back(action(doc, d, "Normalize it here: normalize(" + v + ")",
+                           {{t[arg.first].begin, t[arg.second].end, "normalize(" + v + ")"}}, !at_set, e));
     } else if (rule == rule_id::kDeprecatedBuiltin) {
       lint::Stage stage = lint::Stage::fragment;
       const bool known = lint::stage_from_path(doc.path, stage);

@@ -363,26 +363,42 @@ def hover_and_code_actions():
     check("specular-highlight" in md and "lightPos" in md, "hover lists each case's value: %r" % md)
     r = c.request("textDocument/hover", {"textDocument": {"uri": u}, "position": {"line": 0, "character": 1}})
     check(r.get("result") is None, "no hover off a uniform")
-    broken = text.replace("max(dot(viewDir, reflectDir), 0.0)", "dot(viewDir, reflectDir)")
-    check(broken != text, "the shipped specular.frag clamps its pow base (the test edits that)")
-    c.change(frag, 2, broken)
-    t, d = c.wait_diagnostics(u, lambda q: q.get("version") == 2)
-    pw = [x for x in d["diagnostics"] if x["code"] == "pow-unclamped-base"]
-    check(len(pw) == 1, "the edit draws pow-unclamped-base: %r" % d)
-    r = c.request("textDocument/codeAction", {"textDocument": {"uri": u}, "range": pw[0]["range"] if pw else rng(0, 0, 0, 0),
-                                              "context": {"diagnostics": pw}})
-    acts = r.get("result") or []
-    check(acts and acts[0]["isPreferred"], "a preferred quick fix: %r" % acts)
-    if acts:
+    version = [1]
+
+    def fix_round_trip(before, rule):
+        """Edit in the mistake `before` holds, take the rule's preferred fix, check it silences the rule."""
+        version[0] += 1
+        c.change(frag, version[0], before)
+        v = version[0]
+        t, d = c.wait_diagnostics(u, lambda q: q.get("version") == v)
+        found = [x for x in d["diagnostics"] if x["code"] == rule]
+        check(found, "the edit draws %s: %r" % (rule, d))
+        found = found[:1]  # the first: its preferred fix is the whole repair
+        r = c.request("textDocument/codeAction", {"textDocument": {"uri": u},
+                                                  "range": found[0]["range"] if found else rng(0, 0, 0, 0),
+                                                  "context": {"diagnostics": found}})
+        acts = r.get("result") or []
+        check(acts and acts[0]["isPreferred"], "a preferred quick fix for %s: %r" % (rule, acts))
+        if not acts:
+            return
         edit = acts[0]["edit"]["changes"][u][0]
-        ls = broken.split("\n")
+        ls = before.split("\n")
         line = ls[edit["range"]["start"]["line"]]
         s, e = edit["range"]["start"]["character"], edit["range"]["end"]["character"]
         ls[edit["range"]["start"]["line"]] = line[:s] + edit["newText"] + line[e:]
         fixed = "\n".join(ls)
-        c.change(frag, 3, fixed)
-        t, d = c.wait_diagnostics(u, lambda q: q.get("version") == 3)
-        check(not [x for x in d["diagnostics"] if x["code"] == "pow-unclamped-base"], "the fix silences the rule: %r" % fixed)
+        version[0] += 1
+        c.change(frag, version[0], fixed)
+        v = version[0]
+        t, d = c.wait_diagnostics(u, lambda q: q.get("version") == v)
+        check(not [x for x in d["diagnostics"] if x["code"] == rule], "the fix silences %s: %r" % (rule, fixed))
+
+    unclamped = text.replace("max(dot(viewDir, reflectDir), 0.0)", "dot(viewDir, reflectDir)")
+    check(unclamped != text, "the shipped specular.frag clamps its pow base (the test edits that)")
+    fix_round_trip(unclamped, "pow-unclamped-base")
+    unnormalized = text.replace("normalize(lightPos - FragPos)", "lightPos - FragPos")
+    check(unnormalized != text, "the shipped specular.frag normalizes lightDir (the test edits that)")
+    fix_round_trip(unnormalized, "unnormalized-direction")
     c.shutdown()
 
 

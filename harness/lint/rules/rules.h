@@ -21,6 +21,7 @@ std::unique_ptr<Rule> make_interface_input_not_written_rule();
 std::unique_ptr<Rule> make_interface_mismatch_rule();
 std::unique_ptr<Rule> make_unused_vertex_output_rule();
 std::unique_ptr<Rule> make_reflect_light_direction_rule();
+std::unique_ptr<Rule> make_unnormalized_direction_rule();
 std::unique_ptr<Rule> make_spotlight_cutoff_angle_rule();
 std::unique_ptr<Rule> make_texture_coordinates_rule();
 std::unique_ptr<Rule> make_normal_matrix_rule();

@@ -13,10 +13,11 @@ void main()
 {
     vec3 c = vec3(0.0);
     vec3 l = lightPos - FragPos;
-    float d = dot(Normal, l);
+    vec3 n = normalize(Normal), ln = normalize(l);
+    float d = dot(n, ln);
     float len = length(l);
     float ratio = TexCoords.x / TexCoords.y;
-    if (dot(Normal, l) == 0.0) c.r = 1.0; // EXPECT: warning@:24 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+    if (dot(n, ln) == 0.0) c.r = 1.0; // EXPECT: warning@:20 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
     if (d == 0.0) c.r = 0.5; // EXPECT: warning@:11 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
     if (len != 1.0) c.g = 1.0; // EXPECT: warning@:13 float-equality "floating-point comparison with '!=' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
     if (ratio == 1.0) c.b = 1.0; // EXPECT: warning@:15 float-equality "comparison with '==' of a computed value"
