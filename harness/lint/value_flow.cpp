@@ -52,6 +52,15 @@ void ValueFlow::expr(const Expr* e, State& s) {
         if (writes[i]) assign(e->args[i], "", s, true);  // an out argument: its value is the callee's
       return;
     }
+    case ExprKind::ternary: {  // c ? a : b: c holds while a is evaluated
+      expr(e->args[0], s);
+      const size_t outer = holding_.size();
+      hold(e->args[0]);
+      expr(e->args[1], s);
+      holding_.resize(outer);
+      expr(e->args[2], s);
+      return;
+    }
     default:
       for (const Expr* a : e->args) expr(a, s);
       return;

@@ -32,8 +32,8 @@ class ValueFlow {
   virtual void at_call(const Expr& call, const State& s) = 0;
 
   const TranslationUnit& ast() const { return ast_; }
-  // The conditions known to hold where the walk is: those of the enclosing ifs' then branches,
-  // each && split into its parts.
+  // The conditions known to hold where the walk is: those of the enclosing ifs' then branches
+  // and ternaries' first choices, each && split into its parts.
   const std::vector<const Expr*>& holding() const { return holding_; }
 
  private:

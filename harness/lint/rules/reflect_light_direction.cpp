@@ -5,8 +5,12 @@
 // a point the application gives (a uniform, or a member of one) minus the fragment's position
 // (an input of the stage), normalized or not, or the negation of a uniform direction
 // (normalize(-light.direction)), directly or through a local every assignment of which is one.
-// reflect(FragPos - lightPos, n), reflect(-lightDir, n) and reflect(light.direction, n) pass.
+// reflect(FragPos - lightPos, n), reflect(-lightDir, n) and reflect(light.direction, n) pass,
+// and so do -reflect(lightDir, n) and reflect(-LightDir, n) for a uniform LightDir the shader
+// also dots with as it is (dot(N, LightDir): it points towards the light).
 #include <algorithm>
+#include <set>
+#include <string>
 
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
@@ -28,6 +32,20 @@ const Symbol* root(const Expr* e) {
   const Symbol* s = e->symbol;
   if (s && s->kind == SymbolKind::block_member) s = s->block;
   return s;
+}
+
+// How an operand names what it reads, through swizzles, normalize() and one-argument
+// constructors: "LightDir", "light.direction"; "" for anything else.
+std::string spelled(const Expr* e) {
+  while (e && ((e->kind == ExprKind::call && e->args.size() == 1 &&
+                (e->call == CallKind::constructor || (e->call == CallKind::builtin && e->text == "normalize"))) ||
+               e->kind == ExprKind::swizzle))
+    e = e->args[0];
+  if (!e) return "";
+  if (e->kind == ExprKind::name) return e->text;
+  if (e->kind != ExprKind::member) return "";
+  const std::string base = spelled(e->args[0]);
+  return base.empty() ? "" : base + "." + e->text;
 }
 
 bool is_uniform(const Symbol* s) { return s && s->qualifiers.storage == Storage::uniform; }
@@ -52,6 +70,15 @@ class ReflectLightDirection : public Rule {
     const TranslationUnit* ast = unit.ast();
     if (!ast) return;
     auto defs = local_definitions(*ast);
+    // Uniform directions the shader dots with as they are (dot(N, LightDir) for the diffuse
+    // term): they point towards the light, so reflect(-LightDir, N) is right for them.
+    std::set<std::string> towards_light;
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (is_builtin_call(e, "dot"))
+        for (const Expr* a : e.args)
+          if (is_uniform(root(a)) && !spelled(a).empty()) towards_light.insert(spelled(a));
+      return true;
+    });
     // A point of the application minus the fragment's position, or a negated uniform direction;
     // the uniform it names in `from`.
     auto surface_to_point = [&](const Expr* e, const Symbol*& from) {
@@ -60,7 +87,7 @@ class ReflectLightDirection : public Rule {
         e = e->args[0];
       if (e->kind == ExprKind::unary && e->op == Op::neg) {
         from = root(e->args[0]);
-        return is_uniform(from);
+        return is_uniform(from) && !towards_light.count(spelled(e->args[0]));
       }
       if (e->kind != ExprKind::binary || e->op != Op::sub) return false;
       const Symbol* a = root(e->args[0]);
@@ -73,8 +100,10 @@ class ReflectLightDirection : public Rule {
       }
       return is_uniform(a) && is_stage_input(b);
     };
-    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>& parents) {
       if (!is_builtin_call(e, "reflect") || e.args.size() != 2) return true;
+      // -reflect(L, N) is reflect(-L, N).
+      if (!parents.empty() && parents.back()->kind == ExprKind::unary && parents.back()->op == Op::neg) return true;
       const Expr* incident = e.args[0];
       const Symbol* from = nullptr;
       bool suspicious = surface_to_point(incident, from);

@@ -12,8 +12,10 @@
 // shader, a vec3 input whose name says it is a normal or a direction (Normal, fs_in.lightDir),
 // which interpolation shortens. It reports such an argument of dot(), or the normal of a
 // reflect() (whose incident vector keeps its length in the reflection, reported where that
-// meets a dot()), when the other argument is a direction too, so dot(color, luma weights), dot(d, d) and a uniform direction
-// (the application may normalize it) are not judged.
+// meets a dot()), when the other argument is a direction too, so dot(color, luma weights),
+// dot(d, d) and a uniform direction (the application may normalize it) are not judged, nor a
+// dot() that projects onto a basis (the components of vec3(dot(v, t), dot(v, b), dot(v, n)),
+// where the length is kept on purpose).
 #include <cctype>
 #include <set>
 
@@ -57,9 +59,27 @@ std::string spelled(const Expr* e) {
   return base.empty() ? "" : base + "." + e->text;
 }
 
+// dot() calls that project a vector onto a basis rather than take a cosine: the components of
+// a constructor (vec3(dot(v, t), dot(v, b), dot(v, n)): into tangent space) or of an assignment
+// to one component (v.x = dot(m[0], p)). The vector keeps its length there on purpose.
+std::set<const Expr*> projections(const TranslationUnit& ast) {
+  std::set<const Expr*> out;
+  walk_exprs(ast, [&](const Expr& e, const std::vector<const Expr*>& parents) {
+    if (!is_builtin_call(e, "dot") || parents.empty()) return true;
+    const Expr* p = parents.back();
+    if (p->kind == ExprKind::call && p->call == CallKind::constructor && p->args.size() > 1) out.insert(&e);
+    if (p->kind == ExprKind::assign && p->args.size() == 2 && p->args[1] == &e &&
+        (p->args[0]->kind == ExprKind::swizzle || p->args[0]->kind == ExprKind::index))
+      out.insert(&e);
+    return true;
+  });
+  return out;
+}
+
 class Walker : public ValueFlow {
  public:
-  Walker(const StageUnit& unit, const TranslationUnit& ast, Findings& out) : ValueFlow(ast), unit_(unit), out_(out) {}
+  Walker(const StageUnit& unit, const TranslationUnit& ast, const std::set<const Expr*>& projections, Findings& out)
+      : ValueFlow(ast), unit_(unit), projections_(projections), out_(out) {}
 
  private:
   // kUnit, a phrase saying why the value is not unit length, or "" when nothing is known.
@@ -137,6 +157,7 @@ class Walker : public ValueFlow {
   void at_call(const Expr& e, const State& s) override {
     const bool dot = is_builtin_call(e, "dot"), reflect = is_builtin_call(e, "reflect");
     if ((!dot && !reflect) || e.args.size() != 2 || e.value || same_expr(e.args[0], e.args[1])) return;
+    if (projections_.count(&e)) return;
     const std::string w0 = value_of(e.args[0], s), w1 = value_of(e.args[1], s);
     if (w0.empty() || w1.empty()) return;  // the other argument is not known to be a direction
     if (dot && w0 != kUnit) report(e, e.args[0], w0);
@@ -159,6 +180,7 @@ class Walker : public ValueFlow {
   }
 
   const StageUnit& unit_;
+  const std::set<const Expr*>& projections_;
   Findings& out_;
   std::set<std::pair<int, int>> reported_;
   std::set<const Symbol*> reported_symbols_;
@@ -181,7 +203,8 @@ class UnnormalizedDirection : public Rule {
   void check_stage(const StageUnit& unit, Findings& out) const override {
     const TranslationUnit* ast = unit.ast();
     if (!ast) return;
-    for (const FunctionDecl* f : function_definitions(*ast)) Walker(unit, *ast, out).function(*f);
+    const std::set<const Expr*> skip = projections(*ast);
+    for (const FunctionDecl* f : function_definitions(*ast)) Walker(unit, *ast, skip, out).function(*f);
   }
 };
 

@@ -55,6 +55,13 @@ float guarded_difference(float rnd, float threshold) {
     if (rnd >= threshold && threshold < 1.0) return pow((rnd - threshold) / (1.0 - threshold), 16.0);
     return 0.0;
 }
+float half_lambert(vec3 n, vec3 l) { return pow(0.4 * dot(n, l) + 0.6, 2.0); }  // >= 0.2
+float guarded_base(vec3 v, vec3 r) {
+    float spec = dot(v, r);
+    if (spec > 0.0) return pow(spec, 16.0);
+    float cone = dot(v, r);
+    return cone > 0.9 ? pow(cone, 8.0) : 0.0;
+}
 float sphere_map(vec3 r) {
     vec3 d = reflect(normalize(r), vec3(0.0, 0.0, 1.0));
     return sqrt(pow(d.z + 1.0, 2.0));  // a unit vector's component is >= -1
@@ -71,6 +78,7 @@ void main()
                   distance_based(lightPos, FragPos) + exponential(n.x) + gamma_of_texel().r + uniform_base() +
                   input_base() + parameter_base(n.y) + schlick(dot(n, v)) + schlick_clamped(dot(n, v)) +
                   smooth_step(n.z) + constant_base() + clamped_after_loop(v, r) + assigned_clamped_each_time(v, r) +
-                  clamped_vector(n).x + schlick_of_cosine(dot(n, v)) + guarded_difference(n.x, 0.99) + sphere_map(v);
+                  clamped_vector(n).x + schlick_of_cosine(dot(n, v)) + guarded_difference(n.x, 0.99) + sphere_map(v) +
+                  half_lambert(n, l) + guarded_base(v, r);
     FragColor = vec4(vec3(total), 1.0);
 }

@@ -42,9 +42,17 @@ float faceforward_normal() {
     vec3 n = faceforward(normalize(Normal), FragPos - viewPos, normalize(Normal));
     return dot(n, normalize(lightPos - FragPos));
 }
+vec3 into_tangent_space(vec3 t, vec3 b) {
+    vec3 toLight = lightPos - FragPos;  // the length is kept: the caller's falloff uses it
+    vec3 n = normalize(Normal);
+    vec3 v;
+    v.x = dot(toLight, n);
+    return vec3(v.x, dot(toLight, b), dot(toLight, n));
+}
 
 void main()
 {
     FragColor = vec4(vec3(phong() + renormalized_later() + squared_length() + luminance() + uniform_direction() +
-                          faceforward_normal()) + cube_map_lookup(), 1.0);
+                          faceforward_normal()) + cube_map_lookup() +
+                     into_tangent_space(normalize(FragPos), normalize(viewPos)), 1.0);
 }
