@@ -58,6 +58,7 @@ exercises:
         hints:
           light-direction: "a directional light has no position: lightDir = normalize(-light.direction) (the direction points from the light into the scene)"
       - {case: ../cases/light_casters/light-casters-directional-side.yaml, points: 2, visibility: hidden}
+      - {case: ../cases/light_casters/light-casters-directional-turned.yaml, points: 1, visibility: hidden}
   - name: light_casters_point
     title: "Light casters: a point light with attenuation"
     files:
@@ -69,6 +70,7 @@ exercises:
         hints:
           attenuation: "attenuation = 1.0 / (light.constant + light.linear * distance + light.quadratic * (distance * distance)), with distance = length(light.position - FragPos), applied to ambient, diffuse and specular"
       - {case: ../cases/light_casters/light-casters-point-far.yaml, points: 2, visibility: hidden}
+      - {case: ../cases/light_casters/light-casters-point-turned.yaml, points: 1, visibility: hidden}
   - name: light_casters_spot
     title: "Light casters: a spotlight (flashlight)"
     files:
@@ -81,6 +83,7 @@ exercises:
           spotlight-cutoff: "theta = dot(lightDir, normalize(-light.direction)) is a cosine, and so is light.cutOff (the program sets cos(radians(12.5))): inside the cone is theta > light.cutOff"
       - {case: ../cases/light_casters/light-casters-spot-aside.yaml, points: 1, visibility: hidden}
       - {case: ../cases/light_casters/light-casters-spot-through.yaml, points: 1, visibility: hidden}
+      - {case: ../cases/light_casters/light-casters-spot-turned.yaml, points: 1, visibility: hidden}
   - name: light_casters_spot_soft
     title: "Light casters: a spotlight with soft edges"
     files:
@@ -92,6 +95,7 @@ exercises:
         hints:
           spotlight-edge: "epsilon = light.cutOff - light.outerCutOff; intensity = clamp((theta - light.outerCutOff) / epsilon, 0.0, 1.0), applied to diffuse and specular (ambient is left alone)"
       - {case: ../cases/light_casters/light-casters-spot-soft-aside.yaml, points: 2, visibility: hidden}
+      - {case: ../cases/light_casters/light-casters-spot-soft-turned.yaml, points: 1, visibility: hidden}
   - name: multiple_lights
     title: "Multiple lights: a directional light, four point lights and a flashlight"
     files:
