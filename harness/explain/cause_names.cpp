@@ -341,6 +341,7 @@ std::string repair_term(const Repair& r, bool vertex) {
   const std::string chapter = chapter_repair_term(r);
   if (!chapter.empty()) return chapter;
   if (r.inside == "pow-exponent") return "shininess";
+  if (r.op == "restore-loop") return "lights";  // the chapters' one loop is over the point lights
   if (r.op == "negate" || r.op == "swap-arguments" || r.inside == "reflect") return "reflection";
   if (r.op == "rename") {
     const std::string t = first_term(r.added);
@@ -382,6 +383,15 @@ std::string repair_term(const Repair& r, bool vertex) {
     return of_statement;
   }
   if (r.op == "matrix-order" || r.op == "insert-matrix" || r.op == "restore-layout") return "position";
+  if (r.op == "insert-statement" && r.added.size() > 1) {  // an accumulation put back
+    if (r.replacement.find("*=") != std::string::npos) {  // diffuse *= attenuation (drop-scaling's inverse)
+      for (size_t k = 1; k < r.added.size(); ++k)
+        if (term_of_name(r.added[k]) == "spotlight-edge") return "spotlight-edge";
+      return "attenuation";
+    }
+    // result += CalcSpotLight(...): a light put back into the sum (drop-light's inverse).
+    if (term_of_name(r.added[0]) == "output" && r.replacement.find('(') != std::string::npos) return "lights";
+  }
   if (r.op == "insert-statement") {
     const std::string t = first_term(r.added);
     return t.empty() ? fallback : t;

@@ -32,9 +32,9 @@ namespace sc {
 inline constexpr int kExplainCandidates = 300;
 
 // The time limit of a job that explains a failing case: 6x the case's, at least 60 s; a
-// safety net, the candidate count bounds the work. Not enough for the multiple-lights case:
-// its 300 candidates took 100 s of CPU on a loaded machine (llvmpipe compiles each), so that
-// case's mistakes are not reliably named until candidates cost less (docs/GRADING.md).
+// safety net, the candidate count bounds the work. Not enough for a multiple-lights
+// submission that no single edit or pair repairs: its 300 candidates compile that large
+// shader at ~0.6 s each with Mesa's shader cache cold (docs/GRADING.md).
 inline double explain_time_limit_s(double case_timeout_s) {
   return case_timeout_s * 6 > 60.0 ? case_timeout_s * 6 : 60.0;
 }

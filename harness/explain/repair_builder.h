@@ -59,6 +59,7 @@ class Builder {
 
 // The operators, in the order they are tried (repairs.cpp calls them).
 void restore_statements(Builder& b);
+void restore_loop_headers(Builder& b);  // a for loop's bounds, paired in order
 void restore_constants(Builder& b);
 void restore_layouts(Builder& b);
 void restore_names(Builder& b);

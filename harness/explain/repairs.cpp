@@ -197,20 +197,26 @@ void restore_statements(Builder& b) {
   for (size_t k = 0; k < st.size(); ++k) {
     const Statement* rs = b.reference_statement(static_cast<int>(k));
     const Statement& ss = st[k];
-    if (!rs || !ss.has_rhs() || !rs->has_rhs() || ss.op != rs->op) continue;
+    if (!rs) continue;
+    // A statement that assigns nothing (a loop's condition: i < NR_POINT_LIGHTS - 1) is
+    // compared whole, up to its ';'.
+    const bool expression = ss.op.empty() && rs->op.empty() && !ss.has_rhs() && !rs->has_rhs() &&
+                            ss.last > ss.first && rs->last > rs->first && b.s.is(ss.last, ";") && b.r->is(rs->last, ";");
+    if (!expression && (!ss.has_rhs() || !rs->has_rhs() || ss.op != rs->op)) continue;
     const auto& t = b.s.tokens();
     const auto& rt = b.r->tokens();
     auto same = [&](size_t i, size_t j) {
       return b.reference_name(t[i].text) == rt[j].text || (i > 0 && b.s.is(i - 1, ".") && t[i].text == rt[j].text);
     };
-    size_t sf = ss.rhs_first, sl = ss.rhs_last, rf = rs->rhs_first, rl = rs->rhs_last;
+    size_t sf = expression ? ss.first : ss.rhs_first, sl = expression ? ss.last - 1 : ss.rhs_last;
+    size_t rf = expression ? rs->first : rs->rhs_first, rl = expression ? rs->last - 1 : rs->rhs_last;
     while (sf <= sl && rf <= rl && same(sf, rf)) ++sf, ++rf;
     while (sl >= sf && rl >= rf && sl > 0 && rl > 0 && same(sl, rl)) --sl, --rl;
     if (sf > sl && rf > rl) continue;  // equal
     if (sf > sl) {
       // An insertion: shown with the innermost bracket group around it (else the
       // whole right-hand side), so the student sees where it goes.
-      size_t gf = ss.rhs_first, gl = ss.rhs_last;
+      size_t gf = expression ? ss.first : ss.rhs_first, gl = expression ? ss.last - 1 : ss.rhs_last;
       for (size_t k = ss.rhs_first; k <= ss.rhs_last; ++k) {
         if (!b.s.is(k, "(")) continue;
         const size_t c = b.s.close_of(k);
@@ -228,6 +234,36 @@ void restore_statements(Builder& b) {
     for (const std::string& n : theirs)
       if (!names.count(b.reference_name(n))) removed.push_back(n);
     b.emit_tokens("restore-statement", sf, sl, mine, added, removed);
+  }
+}
+
+// A loop header written as the reference writes it, paired in order (for loops are not
+// statements of the view: their brackets are skipped whole): i < NR_POINT_LIGHTS - 1 -> i <
+// NR_POINT_LIGHTS. Only when both have the same number of loops.
+void restore_loop_headers(Builder& b) {
+  if (!b.r) return;
+  auto headers = [](const ShaderView& v) {
+    std::vector<std::pair<size_t, size_t>> out;  // the tokens inside the brackets
+    for (size_t i = 0; i + 1 < v.tokens().size(); ++i)
+      if (v.is(i, "for") && v.is(i + 1, "(")) {
+        const size_t c = v.close_of(i + 1);
+        if (c < v.tokens().size() && c > i + 2) out.push_back({i + 2, c - 1});
+      }
+    return out;
+  };
+  const auto mine = headers(b.s), theirs = headers(*b.r);
+  if (mine.size() != theirs.size()) return;
+  const auto& t = b.s.tokens();
+  const auto& rt = b.r->tokens();
+  for (size_t n = 0; n < mine.size(); ++n) {
+    size_t sf = mine[n].first, sl = mine[n].second, rf = theirs[n].first, rl = theirs[n].second;
+    auto same = [&](size_t i, size_t j) { return b.reference_name(t[i].text) == rt[j].text; };
+    while (sf <= sl && rf <= rl && same(sf, rf)) ++sf, ++rf;
+    while (sl >= sf && rl >= rf && same(sl, rl)) --sl, --rl;
+    if (sf > sl) continue;  // equal, or an insertion: not made here
+    std::string text;  // empty: a deletion
+    if (rf <= rl && !in_student_names(*b.r, rf, rl, b.a, b.s, text)) continue;
+    b.emit_tokens("restore-loop", sf, sl, text, {}, {});
   }
 }
 
@@ -320,10 +356,31 @@ void insert_statements(Builder& b) {
   const auto& rst = b.r->statements();
   for (size_t j = 0; j < rst.size(); ++j) {
     const Statement& rs = rst[j];
-    if (rs.lhs.empty() || !rs.type.empty() || !b.s.outputs().count(rs.lhs)) continue;
-    bool written = false;
-    for (const Statement& ss : b.s.statements()) written = written || ss.lhs == rs.lhs;
-    if (written || b.s.statements().empty()) continue;
+    if (rs.lhs.empty() || !rs.type.empty() || b.s.statements().empty()) continue;
+    // An output the student never writes, or an accumulation with no statement of the
+    // student's doing its job (result += CalcSpotLight(...), diffuse *= attenuation).
+    const bool accumulates = rs.op == "+=" || rs.op == "-=" || rs.op == "*=" || rs.op == "/=";
+    if (accumulates) {
+      // Present when a statement of the student's adds the same thing to the same variable.
+      std::string rhs;
+      if (!in_student_names(*b.r, rs.rhs_first, rs.rhs_last, b.a, b.s, rhs)) continue;
+      auto squeezed = [](std::string x) {
+        x.erase(std::remove_if(x.begin(), x.end(), [](unsigned char c) { return std::isspace(c); }), x.end());
+        return x;
+      };
+      const auto to = b.a.to_student.find(rs.lhs);
+      const std::string lhs = to != b.a.to_student.end() ? to->second : rs.lhs;
+      bool present = false;
+      for (const Statement& ss : b.s.statements())
+        present = present || (ss.lhs == lhs && ss.op == rs.op && ss.has_rhs() &&
+                              squeezed(b.s.source(ss.rhs_first, ss.rhs_last)) == squeezed(rhs));
+      if (present) continue;
+    } else {
+      if (!b.s.outputs().count(rs.lhs)) continue;
+      bool written = false;
+      for (const Statement& ss : b.s.statements()) written = written || ss.lhs == rs.lhs;
+      if (written) continue;
+    }
     std::string mine;
     if (!in_student_names(*b.r, rs.first, rs.last, b.a, b.s, mine)) continue;
     // Before the student's statement that does the next reference statement's job, else at the end.
@@ -335,7 +392,11 @@ void insert_statements(Builder& b) {
       }
     if (before >= b.s.tokens().size()) continue;
     const size_t at = b.s.tokens()[before].begin;
-    b.emit("insert-statement", at, at, mine + "\n    ", {rs.lhs}, {});
+    // The assigned name first, then (for an accumulation) the names it adds or scales by.
+    std::vector<std::string> added{rs.lhs};
+    if (accumulates)
+      for (const std::string& n : b.r->names_in(rs.rhs_first, rs.rhs_last)) added.push_back(n);
+    b.emit("insert-statement", at, at, mine + "\n    ", added, {});
   }
 }
 
@@ -398,7 +459,7 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
   constexpr size_t kGenerated = 4000;
   repair::Builder b(student, reference, kGenerated);
   using namespace repair;
-  for (auto op : {restore_statements, restore_constants, restore_layouts, restore_names, inverse_mutants, add_calls,
+  for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names, inverse_mutants, add_calls,
                   add_terms, use_unused_locals, add_factors, regroup, operators, matrix_orders, insert_statements,
                   restore_calls, uniform_for_constant, removals})
     op(b);

@@ -75,13 +75,6 @@ for line in open(sys.argv[2]).read().splitlines():
         continue
     for c in failing:
         cause = c.get("cause") or {}
-        # Known gap (docs/GRADING.md, issue 17's note): explaining the multiple-lights case
-        # renders 300 candidates of its large shader (~100 s of CPU on a loaded machine),
-        # around the explain job's limit: it times out, says no single cause fits, or names
-        # a hedged wrong one ("diffuse; or light-direction"). Its mistakes are checked for
-        # their points above, not for their names, until candidates cost less.
-        if ex == "multiple_lights":
-            continue
         if cause.get("term") != term:
             problems.append(f"{name}: {c['name']} names {cause.get('term')!r} ({cause.get('message', '')[:160]}), expected {term}")
 assert not problems, "\n".join(problems)
