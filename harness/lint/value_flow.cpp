@@ -11,14 +11,31 @@ void ValueFlow::function(const FunctionDecl& f) {
   stmt(f.body, s);
 }
 
-void ValueFlow::hold(const Expr* condition) {
+void ValueFlow::hold(const Expr* condition, bool negated) {
   if (!condition) return;
-  if (condition->kind == ExprKind::binary && condition->op == Op::log_and) {
-    for (const Expr* part : condition->args) hold(part);
+  if (condition->kind == ExprKind::binary && condition->op == (negated ? Op::log_or : Op::log_and)) {
+    for (const Expr* part : condition->args) hold(part, negated);
     return;
   }
-  holding_.push_back(condition);
+  holding_.push_back({condition, negated});
 }
+
+namespace {
+// True when running `s` always leaves the block: return, discard, break or continue.
+bool always_exits(const Stmt* s) {
+  if (!s) return false;
+  switch (s->kind) {
+    case StmtKind::return_: case StmtKind::discard: case StmtKind::break_: case StmtKind::continue_:
+      return true;
+    case StmtKind::compound:
+      return !s->stmts.empty() && always_exits(s->stmts.back());
+    case StmtKind::if_:
+      return s->else_ && always_exits(s->body) && always_exits(s->else_);
+    default:
+      return false;
+  }
+}
+}  // namespace
 
 void ValueFlow::assign(const Expr* target, const std::string& value, State& s, bool whole) {
   const Expr* n = base_name(target);
@@ -87,9 +104,16 @@ void ValueFlow::stmt(const Stmt* st, State& s) {
         if (v.symbol && v.symbol->kind == SymbolKind::local) s[v.symbol->id] = v.init ? value_of(v.init, s) : "";
       }
       return;
-    case StmtKind::compound:
-      for (const Stmt* c : st->stmts) stmt(c, s);
+    case StmtKind::compound: {
+      const size_t outer = holding_.size();
+      for (const Stmt* c : st->stmts) {
+        stmt(c, s);
+        // if (cosTheta <= cutOff) return 0.0; -- what follows runs only when it is false.
+        if (c->kind == StmtKind::if_ && !c->else_ && always_exits(c->body)) hold(c->expr, true);
+      }
+      holding_.resize(outer);
       return;
+    }
     case StmtKind::if_: {
       expr(st->expr, s);
       State then_state = s, else_state = s;

@@ -33,11 +33,17 @@ class ValueFlow {
 
   const TranslationUnit& ast() const { return ast_; }
   // The conditions known to hold where the walk is: those of the enclosing ifs' then branches
-  // and ternaries' first choices, each && split into its parts.
-  const std::vector<const Expr*>& holding() const { return holding_; }
+  // and ternaries' first choices, each && split into its parts, and, after an
+  // `if (c) return ...;` (or discard, break, continue) without else, c negated for the rest of
+  // the block, each || split.
+  struct Held {
+    const Expr* condition;
+    bool negated;  // what holds is !condition
+  };
+  const std::vector<Held>& holding() const { return holding_; }
 
  private:
-  void hold(const Expr* condition);
+  void hold(const Expr* condition, bool negated = false);
   void assign(const Expr* target, const std::string& value, State& s, bool whole);
   void expr(const Expr* e, State& s);
   void expr_in_target(const Expr* e, State& s);
@@ -45,7 +51,7 @@ class ValueFlow {
   State merge(const State& a, const State& b) const;
 
   const TranslationUnit& ast_;
-  std::vector<const Expr*> holding_;
+  std::vector<Held> holding_;
 };
 
 }  // namespace sc::lint

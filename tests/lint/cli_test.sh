@@ -41,10 +41,10 @@ expect 0 --cases "$dir/case-value-type/silent.yaml"
 
 # The text format: gcc-style line, the source line and a caret, then the summary.
 out=$("$sc" lint --no-config "$dir/float-equality/fires.frag")
-echo "$out" | grep -q "fires.frag:20:20: warning: floating-point comparison with '==' of a computed value: .* \[float-equality\]" \
+echo "$out" | grep -q "fires.frag:20:20: note: floating-point comparison with '==' of a computed value: .* \[float-equality\]" \
   || { echo "FAIL: text format"; echo "$out"; fails=$((fails + 1)); }
 echo "$out" | grep -q "^                     \^$" || { echo "FAIL: caret line"; echo "$out"; fails=$((fails + 1)); }
-echo "$out" | grep -q "shadercheck lint: 0 errors, 19 warnings, 0 notes in 1 file" || { echo "FAIL: summary"; fails=$((fails + 1)); }
+echo "$out" | grep -q "shadercheck lint: 0 errors, 1 warning, 18 notes in 1 file" || { echo "FAIL: summary"; fails=$((fails + 1)); }
 
 # Names, folders, programs, targets and versions (issue 19), on shaders made here.
 t=$(mktemp -d)

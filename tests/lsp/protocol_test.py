@@ -143,7 +143,7 @@ def lint_findings_match_the_cli():
     want = sorted((x["line"], x["rule"], x["message"]) for x in cli)
     check(got == want, "the server's findings are lint's:\n  got  %r\n  want %r" % (got, want))
     sev = {x["code"]: x["severity"] for x in d["diagnostics"]}
-    check(sev.get("compile") == 1 and sev.get("float-equality") == 2, "severities: %r" % sev)
+    check(sev.get("compile") == 1 and sev.get("float-equality") == 3, "severities: %r" % sev)
     check(all(x["source"] == "shadercheck" for x in d["diagnostics"]), "source is shadercheck")
     check(d.get("version") == 1, "the publish carries the document version")
     # The unsaved text, not the file: fix it in the editor only.

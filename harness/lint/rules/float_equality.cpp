@@ -81,7 +81,9 @@ class Computed {
 class FloatEquality : public Rule {
  public:
   const char* id() const override { return rule_id::kFloatEquality; }
-  Severity default_severity() const override { return Severity::warning; }
+  // A note: 6 of 10 hand-checked findings on public shaders were right (docs/LINT.md); exact
+  // tests of values that can only be 0 or 1 (a shadow sum / 8) look like arithmetic.
+  Severity default_severity() const override { return Severity::note; }
   const char* doc() const override { return "== or != on the result of floating-point arithmetic (not on flags, keys or sentinels)"; }
   const char* help() const override {
     return "Computed floating-point values are rarely exactly equal to anything, and the result changes between "

@@ -135,14 +135,17 @@ class Walker : public ValueFlow {
     return x->kind == ExprKind::swizzle && x->swizzle.size() == 1 && negative(x->args[0], s) == "a direction vector";
   }
 
-  // True inside an if whose condition bounds `x` from below: x > y, x >= y, y < x or y <= x
-  // (if (spec > 0.0) pow(spec, n); if (theta > cutOff) pow(theta, n)): the author has seen
-  // to its range.
+  // True where a condition bounds `x` from below: x > y, x >= y, y < x or y <= x (if (spec >
+  // 0.0) pow(spec, n); theta > cutOff ? pow(theta, n) : 0.0; after if (theta <= cutOff)
+  // return 0.0;): the author has seen to its range.
   bool guarded(const Expr* x) const {
-    for (const Expr* c : holding()) {
+    for (const Held& h : holding()) {
+      const Expr* c = h.condition;
       if (c->kind != ExprKind::binary) continue;
-      if ((c->op == Op::ge || c->op == Op::gt) && same_expr(c->args[0], x)) return true;
-      if ((c->op == Op::le || c->op == Op::lt) && same_expr(c->args[1], x)) return true;
+      const bool above = h.negated ? c->op == Op::le || c->op == Op::lt : c->op == Op::ge || c->op == Op::gt;
+      const bool below = h.negated ? c->op == Op::ge || c->op == Op::gt : c->op == Op::le || c->op == Op::lt;
+      if (above && same_expr(c->args[0], x)) return true;  // x > y
+      if (below && same_expr(c->args[1], x)) return true;  // y < x
     }
     return false;
   }

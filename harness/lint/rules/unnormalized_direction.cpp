@@ -177,6 +177,10 @@ class Walker : public ValueFlow {
              call.text + "() of " + shown + ", which may not be unit length: it is " + why + "; " + what +
                  ". Normalize it: normalize(" + (named ? name : "...") + ")",
              named ? name : "");
+    // A difference or a sum of vectors is a note: in public code it is often kept at its length on
+    // purpose (a falloff, a projection, a signed distance); an interpolated normal almost never is
+    // (docs/LINT.md, the hand-checked precision by kind).
+    if (why.find("interpolated input") == std::string::npos) out_.demote_last_to_note();
   }
 
   const StageUnit& unit_;
@@ -191,8 +195,8 @@ class UnnormalizedDirection : public Rule {
   const char* id() const override { return rule_id::kUnnormalizedDirection; }
   Severity default_severity() const override { return Severity::warning; }
   const char* doc() const override {
-    return "dot() or reflect() of a direction that may not be unit length (a point minus a point, an interpolated "
-           "normal, a halfway vector) that nothing normalizes";
+    return "dot() or reflect() of a direction that may not be unit length: an interpolated normal (a warning), a "
+           "point minus a point or a halfway sum (a note) that nothing normalizes";
   }
   const char* help() const override {
     return "dot(a, b) is the cosine of the angle only when a and b are unit vectors, and reflect(I, N) needs a unit "

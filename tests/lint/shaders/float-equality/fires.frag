@@ -17,26 +17,26 @@ void main()
     float d = dot(n, ln);
     float len = length(l);
     float ratio = TexCoords.x / TexCoords.y;
-    if (dot(n, ln) == 0.0) c.r = 1.0; // EXPECT: warning@:20 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
-    if (d == 0.0) c.r = 0.5; // EXPECT: warning@:11 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
-    if (len != 1.0) c.g = 1.0; // EXPECT: warning@:13 float-equality "floating-point comparison with '!=' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
-    if (ratio == 1.0) c.b = 1.0; // EXPECT: warning@:15 float-equality "comparison with '==' of a computed value"
-    if (TexCoords.x + TexCoords.y == 1.0) c.b = 0.5; // EXPECT: warning@:35 float-equality "comparison with '==' of a computed value"
-    if (TexCoords.x * 2.0 != threshold) c.r = 0.2; // EXPECT: warning@:27 float-equality "comparison with '!=' of a computed value"
-    if (threshold == TexCoords.y - 0.5) c.g = 0.2; // EXPECT: warning@:19 float-equality "comparison with '==' of a computed value"
-    if (length(Normal) == 1.0) c.b = 0.2; // EXPECT: warning@:24 float-equality "comparison with '==' of a computed value"
-    if (sqrt(threshold) == 2.0) c.r = 0.3; // EXPECT: warning@:25 float-equality "comparison with '==' of a computed value"
-    if (normalize(l) == Normal) c.g = 0.3; // EXPECT: warning@:22 float-equality "comparison with '==' of a computed value"
-    if (-d == 0.5) c.b = 0.3; // EXPECT: warning@:12 float-equality "comparison with '==' of a computed value"
-    if (l.x == l.y) c.r = 0.4; // EXPECT: warning@:13 float-equality "comparison with '==' of a computed value"
-    if (vec2(d, len) == vec2(0.0)) c.g = 0.4; // EXPECT: warning@:22 float-equality "comparison with '==' of a computed value"
-    if ((d > 0.0 ? d : len) == 1.0) c.b = 0.4; // EXPECT: warning@:29 float-equality "comparison with '==' of a computed value"
-    if (fract(TexCoords.x * 10.0) == 0.5) c.r = 0.6; // EXPECT: warning@:35 float-equality "comparison with '==' of a computed value"
-    bool same = mix(d, len, 0.5) == threshold; // EXPECT: warning@:34 float-equality "comparison with '==' of a computed value"
+    if (dot(n, ln) == 0.0) c.r = 1.0; // EXPECT: note@:20 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+    if (d == 0.0) c.r = 0.5; // EXPECT: note@:11 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+    if (len != 1.0) c.g = 1.0; // EXPECT: note@:13 float-equality "floating-point comparison with '!=' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+    if (ratio == 1.0) c.b = 1.0; // EXPECT: note@:15 float-equality "comparison with '==' of a computed value"
+    if (TexCoords.x + TexCoords.y == 1.0) c.b = 0.5; // EXPECT: note@:35 float-equality "comparison with '==' of a computed value"
+    if (TexCoords.x * 2.0 != threshold) c.r = 0.2; // EXPECT: note@:27 float-equality "comparison with '!=' of a computed value"
+    if (threshold == TexCoords.y - 0.5) c.g = 0.2; // EXPECT: note@:19 float-equality "comparison with '==' of a computed value"
+    if (length(Normal) == 1.0) c.b = 0.2; // EXPECT: note@:24 float-equality "comparison with '==' of a computed value"
+    if (sqrt(threshold) == 2.0) c.r = 0.3; // EXPECT: note@:25 float-equality "comparison with '==' of a computed value"
+    if (normalize(l) == Normal) c.g = 0.3; // EXPECT: note@:22 float-equality "comparison with '==' of a computed value"
+    if (-d == 0.5) c.b = 0.3; // EXPECT: note@:12 float-equality "comparison with '==' of a computed value"
+    if (l.x == l.y) c.r = 0.4; // EXPECT: note@:13 float-equality "comparison with '==' of a computed value"
+    if (vec2(d, len) == vec2(0.0)) c.g = 0.4; // EXPECT: note@:22 float-equality "comparison with '==' of a computed value"
+    if ((d > 0.0 ? d : len) == 1.0) c.b = 0.4; // EXPECT: note@:29 float-equality "comparison with '==' of a computed value"
+    if (fract(TexCoords.x * 10.0) == 0.5) c.r = 0.6; // EXPECT: note@:35 float-equality "comparison with '==' of a computed value"
+    bool same = mix(d, len, 0.5) == threshold; // EXPECT: note@:34 float-equality "comparison with '==' of a computed value"
     if (same) c.g = 0.6;
     float accum = 0.0;
     accum = accum + d;
-    if (accum == 3.0) c.b = 0.6; // EXPECT: warning@:15 float-equality "comparison with '==' of a computed value"
-    if (pow(d, 2.0) != 0.0) c.r = 0.7; // EXPECT: warning@:21 float-equality "comparison with '!=' of a computed value", warning@:9 pow-unclamped-base
+    if (accum == 3.0) c.b = 0.6; // EXPECT: note@:15 float-equality "comparison with '==' of a computed value"
+    if (pow(d, 2.0) != 0.0) c.r = 0.7; // EXPECT: note@:21 float-equality "comparison with '!=' of a computed value", warning@:9 pow-unclamped-base
     FragColor = vec4(c, 1.0);
 }

@@ -105,6 +105,11 @@ float guarded_the_other_way(float a, float b) {
     if (a <= b) return pow(a - b, 3.0); // not judged: a difference (see the rule's comment)
     return 0.0;
 }
+float early_return_the_other_way(vec3 v, vec3 r) {
+    float c = dot(v, r);
+    if (c > 0.5) return 1.0;  // below here c <= 0.5: still may be negative
+    return pow(c, 8.0); // EXPECT: warning@:12 pow-unclamped-base "it is 'c' (a dot product)"
+}
 
 void main()
 {
@@ -119,6 +124,7 @@ void main()
                   cosine_local(n.y) + direction(n).x + reflected(l, n).y + product_with_dot(v, r) + sum_with_dot(v, r) +
                   ternary(v, r, n.y > 0.5) + swizzled(v, r) + compound_minus(n.x) + compound_times(v, r) +
                   loop_carried(v, r) + minimum(v, r) + constructor_of_difference(n.x, n.z).x + decrement(n.y) +
-                  square_of_component(reflect(-l, n)) + one_minus_length(l) + guarded_the_other_way(n.x, n.y);
+                  square_of_component(reflect(-l, n)) + one_minus_length(l) + guarded_the_other_way(n.x, n.y) +
+                  early_return_the_other_way(v, r);
     FragColor = vec4(vec3(total), 1.0);
 }

@@ -62,6 +62,11 @@ float guarded_base(vec3 v, vec3 r) {
     float cone = dot(v, r);
     return cone > 0.9 ? pow(cone, 8.0) : 0.0;
 }
+float early_return(vec3 v, vec3 r, float cutoff) {
+    float cosrad = dot(v, r);
+    if (cosrad <= cutoff || cutoff < 0.0) return 0.0;  // below here cosrad > cutoff
+    return pow(cosrad, 8.0);
+}
 float sphere_map(vec3 r) {
     vec3 d = reflect(normalize(r), vec3(0.0, 0.0, 1.0));
     return sqrt(pow(d.z + 1.0, 2.0));  // a unit vector's component is >= -1
@@ -79,6 +84,6 @@ void main()
                   input_base() + parameter_base(n.y) + schlick(dot(n, v)) + schlick_clamped(dot(n, v)) +
                   smooth_step(n.z) + constant_base() + clamped_after_loop(v, r) + assigned_clamped_each_time(v, r) +
                   clamped_vector(n).x + schlick_of_cosine(dot(n, v)) + guarded_difference(n.x, 0.99) + sphere_map(v) +
-                  half_lambert(n, l) + guarded_base(v, r);
+                  half_lambert(n, l) + guarded_base(v, r) + early_return(v, r, 0.9);
     FragColor = vec4(vec3(total), 1.0);
 }

@@ -10,7 +10,7 @@ out vec4 FragColor;
 float point_minus_point() {
     vec3 norm = normalize(Normal);
     vec3 lightDir = lightPos - FragPos;
-    return max(dot(norm, lightDir), 0.0); // EXPECT: warning@:26 unnormalized-direction "dot() of 'lightDir', which may not be unit length: it is a difference of two points, as long as their distance; the cosine dot() gives is scaled by its length. Normalize it: normalize(lightDir)"
+    return max(dot(norm, lightDir), 0.0); // EXPECT: note@:26 unnormalized-direction "dot() of 'lightDir', which may not be unit length: it is a difference of two points, as long as their distance; the cosine dot() gives is scaled by its length. Normalize it: normalize(lightDir)"
 }
 float interpolated_normal() {
     vec3 lightDir = normalize(lightPos - FragPos);
@@ -27,18 +27,18 @@ float halfway_not_normalized() {
     vec3 lightDir = normalize(lightPos - FragPos);
     vec3 viewDir = normalize(viewPos - FragPos);
     vec3 halfwayDir = lightDir + viewDir;
-    return pow(max(dot(norm, halfwayDir), 0.0), 32.0); // EXPECT: warning@:30 unnormalized-direction "it is a sum of two directions, up to 2 long"
+    return pow(max(dot(norm, halfwayDir), 0.0), 32.0); // EXPECT: note@:30 unnormalized-direction "it is a sum of two directions, up to 2 long"
 }
 float expression_argument() {
     vec3 norm = normalize(Normal);
-    return dot(norm, viewPos - FragPos); // EXPECT: warning@:22 unnormalized-direction "dot() of a vector, which may not be unit length: it is a difference of two points, as long as their distance; the cosine dot() gives is scaled by its length. Normalize it: normalize(...)"
+    return dot(norm, viewPos - FragPos); // EXPECT: note@:22 unnormalized-direction "dot() of a vector, which may not be unit length: it is a difference of two points, as long as their distance; the cosine dot() gives is scaled by its length. Normalize it: normalize(...)"
 }
 float reflect_of_unnormalized() {
     vec3 norm = normalize(Normal);
     vec3 lightDir = lightPos - FragPos;
     vec3 viewDir = normalize(viewPos - FragPos);
     vec3 reflectDir = reflect(-lightDir, norm);
-    return dot(viewDir, reflectDir); // EXPECT: warning@:25 unnormalized-direction "'reflectDir', which may not be unit length: it is the reflection of a difference of two points"
+    return dot(viewDir, reflectDir); // EXPECT: note@:25 unnormalized-direction "'reflectDir', which may not be unit length: it is the reflection of a difference of two points"
 }
 vec3 reflect_about_unnormalized_normal() {
     vec3 viewDir = normalize(viewPos - FragPos);
@@ -48,13 +48,13 @@ float one_branch_forgets(bool b) {
     vec3 norm = normalize(Normal);
     vec3 lightDir = normalize(lightPos - FragPos);
     if (b) lightDir = lightPos - FragPos;
-    return dot(norm, lightDir); // EXPECT: warning@:22 unnormalized-direction "'lightDir', which may not be unit length: it is a difference of two points"
+    return dot(norm, lightDir); // EXPECT: note@:22 unnormalized-direction "'lightDir', which may not be unit length: it is a difference of two points"
 }
 float compound_assignment() {
     vec3 norm = normalize(Normal);
     vec3 toLight = lightPos;
     toLight -= FragPos;
-    return dot(norm, toLight); // EXPECT: warning@:22 unnormalized-direction "'toLight', which may not be unit length: it is a difference of two points"
+    return dot(norm, toLight); // EXPECT: note@:22 unnormalized-direction "'toLight', which may not be unit length: it is a difference of two points"
 }
 float block_member() {
     vec3 norm = normalize(Normal);
