@@ -32,6 +32,13 @@ set_tests_properties(lint_cli_readme_rules_table PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME lint_cli_docs_rules_table
          COMMAND sh ${SC_LINT_REPO}/scripts/gen_doc_tables.sh --check $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/docs/LINT.md)
 
+# docs/LINT.md's precision figures are what the committed verdicts give (validation 2).
+add_test(NAME lint_precision_figures
+         COMMAND python3 ${SC_LINT_REPO}/scripts/lint_precision.py score ${SC_LINT_REPO}/tests/lint/precision/lighting-3.tsv
+                 --split "unnormalized-direction:interpolated input")
+set_tests_properties(lint_precision_figures PROPERTIES PASS_REGULAR_EXPRESSION
+                     "pow-unclamped-base \\| 2 \\| 0 \\| 0 \\| 100 %.*unnormalized-direction \\(interpolated input\\) \\| 8 \\| 1 \\| 0 \\| 89 %")
+
 # The shipped cases bind every uniform their shaders use, with values that fit (--cases).
 add_test(NAME lint_cli_shipped_cases_bindings
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reference_shaders_test.sh $<TARGET_FILE:shadercheck> ${SC_LINT_REPO}/cases --cases)
