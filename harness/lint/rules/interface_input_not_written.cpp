@@ -77,7 +77,11 @@ class InterfaceInputNotWritten : public Rule {
       if (!is_interface_input(*d) || !fuse.read.count(d)) continue;  // inputs nobody reads are left alone (GL links them)
       if (d->is_block()) {
         // Blocks match by block name; the instance names may differ (vs_out / fs_in).
-        if (!find_block(v, d->type.name, {Storage::out, Storage::varying}) &&
+        // A geometry shader's layout(passthrough) input block (GL_NV_geometry_shader_passthrough)
+        // is its output too: the hardware passes it on unchanged.
+        const Symbol* through = find_block(v, d->type.name, {Storage::in});
+        const bool passed_through = through && through->qualifiers.layout_id("passthrough");
+        if (!passed_through && !find_block(v, d->type.name, {Storage::out, Storage::varying}) &&
             !(by_location && block_meets_by_location(vs, *d))) {
           out.add(fs, d->loc, "fragment input block '" + d->type.name + "' has no " + producer +
                                   " output block of that name" + maybe_unrelated, d->type.name);
