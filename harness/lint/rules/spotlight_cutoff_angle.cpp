@@ -58,10 +58,14 @@ class SpotlightCutoffAngle : public Rule {
       switch (e->kind) {
         case ExprKind::literal: {
           double v = 0;
-          return constant_value(e, v) && v > 1.0 ? Kind::angle : Kind::unknown;  // no cosine exceeds 1: degrees
+          // No cosine exceeds 1: degrees (a cone's angle, at most a full turn; 500.0 is a threshold).
+          return constant_value(e, v) && v > 1.0 && v <= 360.0 ? Kind::angle : Kind::unknown;
         }
         case ExprKind::call:
-          if (is_builtin_call(*e, "dot") || is_builtin_call(*e, "cos")) return Kind::cosine;
+          // dot() of two directions; dot(colour, vec3(0.2126, 0.7152, 0.0722)) is a luminance.
+          if (is_builtin_call(*e, "dot"))
+            return e->args.size() == 2 && !e->args[0]->value && !e->args[1]->value ? Kind::cosine : Kind::unknown;
+          if (is_builtin_call(*e, "cos")) return Kind::cosine;
           if (is_builtin_call(*e, "radians") || is_builtin_call(*e, "acos")) return Kind::angle;
           return Kind::unknown;
         case ExprKind::member: {

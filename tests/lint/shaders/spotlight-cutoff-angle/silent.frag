@@ -16,5 +16,8 @@ void main()
     float angle = acos(theta);
     if (angle < radians(45.0))
         color *= 2.0;
+    float brightness = dot(color, vec3(0.2126, 0.7152, 0.0722));  // a luminance, not a cosine
+    if (brightness > 500.0)
+        color *= 0.25;
     FragColor = vec4(color, 1.0);
 }
