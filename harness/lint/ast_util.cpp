@@ -254,4 +254,12 @@ bool same_expr(const Expr* a, const Expr* b) {
   return true;
 }
 
+std::string spelled_variable(const Expr* e) {
+  if (!e) return "";
+  if (e->kind == ExprKind::name) return e->text;
+  if (e->kind != ExprKind::member) return "";
+  const std::string base = spelled_variable(e->args[0]);
+  return base.empty() ? "" : base + "." + e->text;
+}
+
 }  // namespace sc::lint

@@ -71,6 +71,10 @@ const Symbol* find_global(const TranslationUnit& unit, const std::string& name, 
 // The interface block named `block` (its type name) with one of `storages`, or null.
 const Symbol* find_block(const TranslationUnit& unit, const std::string& block, std::initializer_list<Storage> storages);
 
+// How the source spells a variable or a member chain of one ("fs_in.lightDir", "light.direction");
+// "" for anything else.
+std::string spelled_variable(const Expr* e);
+
 // True when `a` and `b` are the same expression: same shape, operators, names and symbols.
 bool same_expr(const Expr* a, const Expr* b);
 

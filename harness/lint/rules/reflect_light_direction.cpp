@@ -41,11 +41,7 @@ std::string spelled(const Expr* e) {
                 (e->call == CallKind::constructor || (e->call == CallKind::builtin && e->text == "normalize"))) ||
                e->kind == ExprKind::swizzle))
     e = e->args[0];
-  if (!e) return "";
-  if (e->kind == ExprKind::name) return e->text;
-  if (e->kind != ExprKind::member) return "";
-  const std::string base = spelled(e->args[0]);
-  return base.empty() ? "" : base + "." + e->text;
+  return spelled_variable(e);
 }
 
 bool is_uniform(const Symbol* s) { return s && s->qualifiers.storage == Storage::uniform; }

@@ -51,14 +51,6 @@ bool is_variable(const Expr* e) {
   return e && e->kind == ExprKind::name && e->symbol;
 }
 
-// How the source spells a variable or a member of one (fs_in.lightDir); "" for anything else.
-std::string spelled(const Expr* e) {
-  if (e->kind == ExprKind::name) return e->text;
-  if (e->kind != ExprKind::member) return "";
-  const std::string base = spelled(e->args[0]);
-  return base.empty() ? "" : base + "." + e->text;
-}
-
 // dot() calls that project a vector onto a basis rather than take a cosine: the components of
 // a constructor (vec3(dot(v, t), dot(v, b), dot(v, n)): into tangent space) or of an assignment
 // to one component (v.x = dot(m[0], p)). The vector keeps its length there on purpose.
@@ -168,7 +160,7 @@ class Walker : public ValueFlow {
     if (!is_vec3(arg) || !reported_.insert({arg->begin.line, arg->begin.column}).second) return;
     // A variable once, where it is first used: its other uses have the same cause and fix.
     if (arg->kind == ExprKind::name && arg->symbol && !reported_symbols_.insert(arg->symbol).second) return;
-    const std::string name = spelled(arg);
+    const std::string name = spelled_variable(arg);
     const bool named = !name.empty();
     const std::string shown = named ? "'" + name + "'" : "a vector";
     const char* what = call.text == "dot" ? "the cosine dot() gives is scaled by its length"
