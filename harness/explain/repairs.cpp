@@ -197,26 +197,20 @@ void restore_statements(Builder& b) {
   for (size_t k = 0; k < st.size(); ++k) {
     const Statement* rs = b.reference_statement(static_cast<int>(k));
     const Statement& ss = st[k];
-    if (!rs) continue;
-    // A statement that assigns nothing (a loop's condition: i < NR_POINT_LIGHTS - 1) is
-    // compared whole, up to its ';'.
-    const bool expression = ss.op.empty() && rs->op.empty() && !ss.has_rhs() && !rs->has_rhs() &&
-                            ss.last > ss.first && rs->last > rs->first && b.s.is(ss.last, ";") && b.r->is(rs->last, ";");
-    if (!expression && (!ss.has_rhs() || !rs->has_rhs() || ss.op != rs->op)) continue;
+    if (!rs || !ss.has_rhs() || !rs->has_rhs() || ss.op != rs->op) continue;
     const auto& t = b.s.tokens();
     const auto& rt = b.r->tokens();
     auto same = [&](size_t i, size_t j) {
       return b.reference_name(t[i].text) == rt[j].text || (i > 0 && b.s.is(i - 1, ".") && t[i].text == rt[j].text);
     };
-    size_t sf = expression ? ss.first : ss.rhs_first, sl = expression ? ss.last - 1 : ss.rhs_last;
-    size_t rf = expression ? rs->first : rs->rhs_first, rl = expression ? rs->last - 1 : rs->rhs_last;
+    size_t sf = ss.rhs_first, sl = ss.rhs_last, rf = rs->rhs_first, rl = rs->rhs_last;
     while (sf <= sl && rf <= rl && same(sf, rf)) ++sf, ++rf;
     while (sl >= sf && rl >= rf && sl > 0 && rl > 0 && same(sl, rl)) --sl, --rl;
     if (sf > sl && rf > rl) continue;  // equal
     if (sf > sl) {
       // An insertion: shown with the innermost bracket group around it (else the
       // whole right-hand side), so the student sees where it goes.
-      size_t gf = expression ? ss.first : ss.rhs_first, gl = expression ? ss.last - 1 : ss.rhs_last;
+      size_t gf = ss.rhs_first, gl = ss.rhs_last;
       for (size_t k = ss.rhs_first; k <= ss.rhs_last; ++k) {
         if (!b.s.is(k, "(")) continue;
         const size_t c = b.s.close_of(k);
@@ -459,9 +453,9 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
   constexpr size_t kGenerated = 4000;
   repair::Builder b(student, reference, kGenerated);
   using namespace repair;
-  for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names, inverse_mutants, add_calls,
-                  add_terms, use_unused_locals, add_factors, regroup, operators, matrix_orders, insert_statements,
-                  restore_calls, uniform_for_constant, removals})
+  for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names,
+                  inverse_mutants, add_calls, add_terms, use_unused_locals, add_factors, regroup, operators,
+                  matrix_orders, insert_statements, restore_calls, uniform_for_constant, removals})
     op(b);
   std::vector<Repair> out = b.take();
   std::map<std::string, int> ref;
