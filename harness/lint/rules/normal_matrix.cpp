@@ -8,7 +8,10 @@
 // the normal is another vertex input transformed by it as a direction (mat3(M) * v, or
 // M * vec4(v, 0.0)). A view matrix (rigid) or a matrix that is already the normal matrix is
 // not the model matrix, whatever it is called.
+#include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
@@ -28,14 +31,62 @@ bool is_vertex_input(const Symbol* s) {
          (s->qualifiers.storage == Storage::in || s->qualifiers.storage == Storage::attribute);
 }
 
-// vec4(v, 1.0) or vec4(v, 0.0) with v rooted at a vertex input: that input, else null.
-const Symbol* homogeneous_input(const Expr* e, double w) {
+using Definitions = std::map<int, std::vector<const Expr*>>;
+
+// Peels what keeps a direction a direction: normalize(v), -v.
+const Expr* direction_core(const Expr* e) {
+  while (e && ((is_builtin_call(*e, "normalize") && e->args.size() == 1) ||
+               (e->kind == ExprKind::unary && e->op == Op::neg)))
+    e = e->args[0];
+  return e;
+}
+
+// The vertex input `e` is rooted at, directly or through locals every definition of which is
+// (vec3 n = aNormal; n = normalize(n)): a local assigned from anything else is not followed.
+const Symbol* traced_input(const Expr* e, const Definitions& defs, int depth = 0) {
+  const Symbol* s = base_symbol(direction_core(e));
+  if (is_vertex_input(s)) return s;
+  if (!s || s->kind != SymbolKind::local || depth > 4) return nullptr;
+  auto it = defs.find(s->id);
+  if (it == defs.end()) return nullptr;
+  const Symbol* found = nullptr;
+  for (const Expr* d : it->second) {
+    const Expr* core = direction_core(d);
+    if (base_symbol(core) == s) continue;  // n = normalize(n): still what n was
+    const Symbol* t = traced_input(d, defs, depth + 1);
+    if (!t || (found && found != t)) return nullptr;
+    found = t;
+  }
+  return found;
+}
+
+// vec4(v, w) with v rooted at a vertex input: that input, else null.
+const Symbol* homogeneous_input(const Expr* e, double w, const Definitions& defs) {
   if (!e || e->kind != ExprKind::call || e->call != CallKind::constructor || e->type.rows != 4 || e->args.size() != 2)
     return nullptr;
   double c;
   if (!constant_value(e->args[1], c) || c != w) return nullptr;
-  const Symbol* s = base_symbol(e->args[0]);
-  return is_vertex_input(s) ? s : nullptr;
+  return traced_input(e->args[0], defs);
+}
+
+// The position input `e` holds as a point: vec4(aPos, 1.0), a vec4 input itself, or a local
+// defined as one of those (vec4 p = vec4(aPos, 1.0); ... model * p).
+const Symbol* position_input(const Expr* e, const Definitions& defs, int depth = 0) {
+  if (!e || e->type.rows != 4 || depth > 4) return nullptr;
+  if (const Symbol* p = homogeneous_input(e, 1.0, defs)) return p;
+  const Symbol* s = base_symbol(e);
+  if (is_vertex_input(s)) return s;
+  if (!s || s->kind != SymbolKind::local || e->kind != ExprKind::name) return nullptr;
+  auto it = defs.find(s->id);
+  if (it == defs.end() || it->second.size() != 1) return nullptr;
+  return position_input(it->second[0], defs, depth + 1);
+}
+
+// What names a matrix: its member chain when it is one (t.model and t.view of one block are two
+// matrices), else the variable it is rooted at (models[i] is models). "" when neither.
+std::string matrix_key(const Expr* m) {
+  const Symbol* s = base_symbol(m);
+  return s ? std::to_string(s->id) + ":" + spelled_variable(m) : "";
 }
 
 // The rightmost factor of a product: in ((P * V) * M) * p, the matrix applied first.
@@ -59,77 +110,104 @@ class NormalMatrix : public Rule {
     if (unit.stage != Stage::vertex) return;
     const TranslationUnit* ast = unit.ast();
     if (!ast) return;
+    const Definitions defs = local_definitions(*ast);
     // The model matrices and the position inputs: M and p of every M * vec4(p, 1.0).
-    std::set<const Symbol*> models, positions;
+    std::set<std::string> models;
+    std::set<const Symbol*> positions;
     walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
       if (e.kind != ExprKind::binary || e.op != Op::mul) return true;
-      const Symbol* p = homogeneous_input(e.args[1], 1.0);
-      if (!p && is_vertex_input(base_symbol(e.args[1])) && e.args[1]->type.rows == 4) p = base_symbol(e.args[1]);
+      const Symbol* p = position_input(e.args[1], defs);
       if (!p) return true;
       positions.insert(p);
       const Expr* m = applied_first(e.args[0]);
-      if (m && is_mat4(m->type) && !inverts(m))
-        if (const Symbol* s = base_symbol(m)) models.insert(s);
+      if (m && is_mat4(m->type) && !inverts(m) && !matrix_key(m).empty()) models.insert(matrix_key(m));
       return true;
     });
     if (models.empty()) return;
-    auto model_matrix = [&](const Expr* m) {
-      const Symbol* s = base_symbol(applied_first(m));
-      return is_mat4(m->type) && !inverts(m) && s && models.count(s);
-    };
-    // Tangents and bitangents transform with the model matrix, rightly: a direction that ends up
-    // as the first or second column of mat3(T, B, N) is one of them.
-    std::set<const Symbol*> tangent_locals;
+    const Judge judge{defs, models, positions, tangent_locals(*ast)};
     walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>&) {
-      if (e.kind == ExprKind::call && e.call == CallKind::constructor && e.type.is_matrix() && e.type.cols == 3 &&
-          e.args.size() == 3)
-        for (int i = 0; i < 2; ++i)
-          if (const Symbol* t = base_symbol(e.args[i]); t && t->kind == SymbolKind::local) tangent_locals.insert(t);
+      check_expr(unit, judge, e, out);
       return true;
     });
-    const auto defs = local_definitions(*ast);
-    auto tangent = [&](const Expr* transform) {
-      for (const Symbol* t : tangent_locals) {
+  }
+
+ private:
+  struct Judge {
+    const Definitions& defs;
+    std::set<std::string> models;
+    std::set<const Symbol*> positions, tangents;
+
+    bool model_matrix(const Expr* m) const {
+      const std::string key = matrix_key(applied_first(m));
+      return is_mat4(m->type) && !inverts(m) && !key.empty() && models.count(key);
+    }
+    // mat3(model) itself, or a local mat3 whose one definition is that (mat3 nm = mat3(model)).
+    bool model_mat3(const Expr* e) const {
+      if (e->kind == ExprKind::name && e->symbol && e->symbol->kind == SymbolKind::local) {
+        auto it = defs.find(e->symbol->id);
+        return it != defs.end() && it->second.size() == 1 && model_mat3(it->second[0]);
+      }
+      return e->kind == ExprKind::call && e->call == CallKind::constructor && e->type.is_matrix() && e->type.cols == 3 &&
+             e->type.rows == 3 && e->args.size() == 1 && model_matrix(e->args[0]);
+    }
+    // Another vertex input (or a local holding one), as a direction.
+    const Symbol* direction_input(const Expr* v) const {
+      const Symbol* s = traced_input(v, defs);
+      return s && !positions.count(s) && v->type.rows == 3 ? s : nullptr;
+    }
+    // Tangents and bitangents transform with the model matrix, rightly: a direction that ends up
+    // as the first or second column of mat3(T, B, N) is one of them.
+    bool tangent(const Expr* transform) const {
+      for (const Symbol* t : tangents) {
         auto it = defs.find(t->id);
         if (it == defs.end()) continue;
         for (const Expr* d : it->second)
           if (any_expr(d, [&](const Expr& x) { return &x == transform; })) return true;
       }
       return false;
-    };
-    // Another vertex input, as a direction.
-    auto direction_input = [&](const Expr* v) {
-      const Symbol* s = base_symbol(v);
-      return is_vertex_input(s) && !positions.count(s) && v->type.rows == 3;
-    };
-    walk_exprs(*ast, [&](const Expr& e, const std::vector<const Expr*>& parents) {
-      if (e.kind == ExprKind::binary && e.op == Op::mul) {
-        // model * vec4(aNormal, 0.0)
-        const Symbol* v = homogeneous_input(e.args[1], 0.0);
-        if (v && !positions.count(v) && model_matrix(e.args[0]) && !tangent(&e))
-          out.add(unit, e.loc,
-                  "'" + v->name + "' is transformed as a direction by the model matrix, which also places the "
-                  "positions: wrong for normals under non-uniform scale; use mat3(transpose(inverse(model))) or a "
-                  "normal-matrix uniform",
-                  v->name);
-        return true;
-      }
-      // mat3(model) * aNormal
-      if (e.kind != ExprKind::call || e.call != CallKind::constructor || !e.type.is_matrix() || e.type.cols != 3 ||
-          e.type.rows != 3 || e.args.size() != 1 || parents.empty())
-        return true;
-      if (!model_matrix(e.args[0])) return true;
-      const Expr* use = parents.back();
-      if (use->kind != ExprKind::binary || use->op != Op::mul || use->args[0] != &e || !direction_input(use->args[1]) ||
-          tangent(use))
-        return true;
-      const std::string name = base_symbol(use->args[1])->name;
-      out.add(unit, e.loc,
-              "'" + name + "' is transformed by mat3() of the model matrix, which also places the positions: wrong "
-              "for normals under non-uniform scale; use mat3(transpose(inverse(model))) or a normal-matrix uniform",
-              name);
+    }
+  };
+
+  static std::set<const Symbol*> tangent_locals(const TranslationUnit& ast) {
+    std::set<const Symbol*> out;
+    walk_exprs(ast, [&](const Expr& e, const std::vector<const Expr*>&) {
+      if (e.kind == ExprKind::call && e.call == CallKind::constructor && e.type.is_matrix() && e.type.cols == 3 &&
+          e.args.size() == 3)
+        for (int i = 0; i < 2; ++i)
+          if (const Symbol* t = base_symbol(e.args[i]); t && t->kind == SymbolKind::local) out.insert(t);
       return true;
     });
+    return out;
+  }
+
+  // How the message names the direction: as the code spells it, with the input it holds when
+  // that is another name ('n' (the vertex input 'aNormal')).
+  static std::string named(const Expr* v, const Symbol* input) {
+    std::string spelled = spelled_variable(direction_core(v));
+    if (spelled.empty() || spelled == input->name) return "'" + input->name + "'";
+    return "'" + spelled + "' (the vertex input '" + input->name + "')";
+  }
+
+  static void check_expr(const StageUnit& unit, const Judge& judge, const Expr& e, Findings& out) {
+    static const char* kFix =
+        ", which also places the positions: wrong for normals under non-uniform scale; use "
+        "mat3(transpose(inverse(model))) or a normal-matrix uniform";
+    if (e.kind != ExprKind::binary || e.op != Op::mul) return;
+    // model * vec4(aNormal, 0.0)
+    if (const Symbol* v = homogeneous_input(e.args[1], 0.0, judge.defs)) {
+      if (!judge.positions.count(v) && judge.model_matrix(e.args[0]) && !judge.tangent(&e))
+        out.add(unit, e.loc, named(e.args[1]->args[0], v) + " is transformed as a direction by the model matrix" + kFix,
+                v->name);
+      return;
+    }
+    // mat3(model) * aNormal, or through locals on either side
+    const Expr* m = e.args[0];
+    if (!judge.model_mat3(m)) return;
+    const Symbol* v = judge.direction_input(e.args[1]);
+    if (!v || judge.tangent(&e)) return;
+    const std::string by =
+        m->kind == ExprKind::name ? "'" + m->text + "', mat3() of the model matrix" : "mat3() of the model matrix";
+    out.add(unit, m->loc, named(e.args[1], v) + " is transformed by " + by + kFix, v->name);
   }
 };
 
