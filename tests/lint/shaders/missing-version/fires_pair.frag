@@ -1,0 +1,5 @@
+varying vec3 vColor; // EXPECT: note@:1 missing-version "no #version directive: checked as GLSL 1.10, what desktop drivers compile it as (set default-version in .shadercheck-lint.yaml or give --default-version to check it as another); start the file with the version it is written for, e.g. '#version 330 core'"
+void main()
+{
+    gl_FragColor = vec4(vColor, 1.0);
+}

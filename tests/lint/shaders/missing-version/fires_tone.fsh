@@ -1,0 +1,6 @@
+varying vec3 vColor; // EXPECT: note@:1 missing-version "no #version directive: checked as GLSL 1.10, what desktop drivers compile it as (set default-version in .shadercheck-lint.yaml or give --default-version to check it as another); start the file with the version it is written for, e.g. '#version 330 core'"
+// A fragment shader named .fsh.
+void main()
+{
+    gl_FragColor = vec4(vColor / (vColor + vec3(1.0)), 1.0);
+}

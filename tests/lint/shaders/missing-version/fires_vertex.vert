@@ -1,0 +1,9 @@
+attribute vec3 aPos; // EXPECT: note@:1 missing-version "no #version directive: checked as GLSL 1.10, what desktop drivers compile it as (set default-version in .shadercheck-lint.yaml or give --default-version to check it as another); start the file with the version it is written for, e.g. '#version 330 core'"
+attribute vec3 aColor;
+varying vec3 vColor;
+// A GLSL 1.10 vertex shader of the fixed-function era: valid as 1.10, the finding is a note.
+void main()
+{
+    vColor = aColor;
+    gl_Position = gl_ModelViewProjectionMatrix * vec4(aPos, 1.0);
+}

@@ -1,0 +1,13 @@
+#version 330 core
+// Every stage: a geometry shader with its version.
+layout (triangles) in;
+layout (triangle_strip, max_vertices = 3) out;
+void main()
+{
+    for (int i = 0; i < 3; ++i)
+    {
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
+    EndPrimitive();
+}

@@ -1,0 +1,5 @@
+# Drawn on the textured cube.
+name: fires_textured
+shaders: {vertex: fires_textured.vert, fragment: common_texture.frag}
+uniforms:
+  diffuseMap: {generate: checker, size: 8, cells: 2, colors: [[1, 1, 1], [0, 0, 0]]}

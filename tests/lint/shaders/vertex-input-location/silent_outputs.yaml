@@ -1,0 +1,3 @@
+# Drawn on the cube.
+name: silent_outputs
+shaders: {vertex: silent_outputs.vert, fragment: common_410.frag}
