@@ -30,6 +30,7 @@
 namespace {
 
 const std::string kShaders = LINT_TEST_SHADERS;
+constexpr long kFiringCasesPerRule = 20;
 
 std::vector<std::string> list_dir(const std::string& dir) {
   std::vector<std::string> out;
@@ -142,9 +143,14 @@ TEST_P(RuleExpectations, FindingsMatchInlineExpectations) {
   std::vector<std::string> errors;
   std::vector<Expectation> expected = expectations(dir, errors);
   for (const std::string& e : errors) ADD_FAILURE() << e;
-  bool fires = std::any_of(expected.begin(), expected.end(),
-                           [&](const Expectation& e) { return ends_with(e.key, " " + id); });
-  EXPECT_TRUE(fires) << dir << " has no '// EXPECT: " << id << "' line";
+  // Depth, clang-tidy's CHECK-MESSAGES style: dozens of findings of the rule, each pinned to its
+  // severity, column and message, not one or two.
+  const long detailed = std::count_if(expected.begin(), expected.end(), [&](const Expectation& e) {
+    return ends_with(e.key, " " + id) && !e.severity.empty() && e.column > 0 && !e.message.empty();
+  });
+  EXPECT_GE(detailed, kFiringCasesPerRule)
+      << dir << " has " << detailed << " '// EXPECT: severity@:column " << id
+      << " \"message\"' items; every rule needs at least " << kFiringCasesPerRule;
 
   sc::lint::LintResult r = lint_dir(dir);
   EXPECT_FALSE(r.setup_error);
