@@ -69,13 +69,15 @@ void ValueFlow::expr(const Expr* e, State& s) {
         if (writes[i]) assign(e->args[i], "", s, true);  // an out argument: its value is the callee's
       return;
     }
-    case ExprKind::ternary: {  // c ? a : b: c holds while a is evaluated
+    case ExprKind::ternary: {  // c ? a : b: c holds while a is evaluated, !c while b is
       expr(e->args[0], s);
       const size_t outer = holding_.size();
       hold(e->args[0]);
       expr(e->args[1], s);
       holding_.resize(outer);
+      hold(e->args[0], true);
       expr(e->args[2], s);
+      holding_.resize(outer);
       return;
     }
     default:
@@ -121,7 +123,10 @@ void ValueFlow::stmt(const Stmt* st, State& s) {
       hold(st->expr);
       stmt(st->body, then_state);
       holding_.resize(outer);
+      // if (s <= 0.0) b = 0.0; else b = pow(s, e); -- the else branch runs only when it is false.
+      hold(st->expr, true);
       stmt(st->else_, else_state);
+      holding_.resize(outer);
       s = merge(then_state, else_state);
       return;
     }

@@ -33,9 +33,9 @@ class ValueFlow {
 
   const TranslationUnit& ast() const { return ast_; }
   // The conditions known to hold where the walk is: those of the enclosing ifs' then branches
-  // and ternaries' first choices, each && split into its parts, and, after an
-  // `if (c) return ...;` (or discard, break, continue) without else, c negated for the rest of
-  // the block, each || split.
+  // and ternaries' first choices, each && split into its parts; negated, each || split, those
+  // of the enclosing else branches and ternaries' second choices, and, after an
+  // `if (c) return ...;` (or discard, break, continue) without else, c for the rest of the block.
   struct Held {
     const Expr* condition;
     bool negated;  // what holds is !condition
