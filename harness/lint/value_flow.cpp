@@ -37,13 +37,75 @@ bool always_exits(const Stmt* s) {
 }
 }  // namespace
 
-void ValueFlow::assign(const Expr* target, const std::string& value, State& s, bool whole) {
-  const Expr* n = base_name(target);
-  if (!n || !n->symbol || n->symbol->kind != SymbolKind::local) return;
-  const int id = n->symbol->id;
-  // A write to one component keeps what the others may hold.
-  if (!whole && value.empty() && s.count(id)) return;
-  s[id] = value;
+namespace {
+// The slot an l-value is rooted at: t.a.b -> {t, "a.b"}. A swizzle or an index writes part of
+// the slot below it (v.x, terms[0], lights[i].dir: of v, terms, lights); `whole` says whether
+// all of the slot is written. False when `e` is not rooted at a local.
+bool slot_of(const Expr* e, ValueFlow::Slot& slot, bool& whole) {
+  if (!e) return false;
+  switch (e->kind) {
+    case ExprKind::name:
+      if (!e->symbol || e->symbol->kind != SymbolKind::local) return false;
+      slot = {e->symbol->id, ""};
+      whole = true;
+      return true;
+    case ExprKind::member:
+      if (!slot_of(e->args[0], slot, whole)) return false;
+      if (whole) slot.second += (slot.second.empty() ? "" : ".") + e->text;
+      return true;
+    case ExprKind::swizzle:
+    case ExprKind::index:
+      if (!slot_of(e->args[0], slot, whole)) return false;
+      whole = false;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The word of `slot`, or of the nearest enclosing member or variable that has one.
+const std::string* lookup(const ValueFlow::State& s, ValueFlow::Slot slot) {
+  for (;;) {
+    auto it = s.find(slot);
+    if (it != s.end()) return &it->second;
+    if (slot.second.empty()) return nullptr;
+    const size_t dot = slot.second.rfind('.');
+    slot.second.resize(dot == std::string::npos ? 0 : dot);
+  }
+}
+}  // namespace
+
+bool ValueFlow::held(const Expr* e, const State& s, std::string& word) const {
+  Slot slot;
+  bool whole;
+  if (!e || (e->kind != ExprKind::name && e->kind != ExprKind::member) || !slot_of(e, slot, whole) || !whole)
+    return false;
+  const std::string* w = lookup(s, slot);
+  word = w ? *w : "";
+  return true;
+}
+
+void ValueFlow::assign(const Expr* target, const std::string& value, State& s) {
+  Slot slot;
+  bool whole;
+  if (slot_of(target, slot, whole)) write(slot, whole, value, s);
+}
+
+void ValueFlow::write(const Slot& slot, bool whole, const std::string& value, State& s) {
+  if (!whole) {
+    // A write to one component keeps what the others may hold.
+    const std::string* before = lookup(s, slot);
+    if (value.empty() && before && !before->empty()) return;
+    s[slot] = value;
+    return;
+  }
+  // Written whole: what was known of its members is gone.
+  const std::string prefix = slot.second.empty() ? "" : slot.second + ".";
+  for (auto it = s.lower_bound({slot.first, prefix}); it != s.end() && it->first.first == slot.first;) {
+    if (it->first.second.compare(0, prefix.size(), prefix) != 0) break;
+    it = s.erase(it);
+  }
+  s[slot] = value;
 }
 
 void ValueFlow::expr(const Expr* e, State& s) {
@@ -52,21 +114,20 @@ void ValueFlow::expr(const Expr* e, State& s) {
     case ExprKind::assign: {
       expr(e->args[1], s);
       expr_in_target(e->args[0], s);
-      const bool whole = e->args[0]->kind == ExprKind::name;
-      assign(e->args[0], e->op == Op::assign ? value_of(e->args[1], s) : updated(*e, e->args[0], s), s, whole);
+      assign(e->args[0], e->op == Op::assign ? value_of(e->args[1], s) : updated(*e, e->args[0], s), s);
       return;
     }
     case ExprKind::unary:
     case ExprKind::postfix:
       expr(e->args[0], s);
-      if (is_increment(e->op)) assign(e->args[0], updated(*e, e->args[0], s), s, true);
+      if (is_increment(e->op)) assign(e->args[0], updated(*e, e->args[0], s), s);
       return;
     case ExprKind::call: {
       for (const Expr* a : e->args) expr(a, s);
       at_call(*e, s);
       std::vector<bool> writes = written_arguments(ast_, *e);
       for (size_t i = 0; i < writes.size(); ++i)
-        if (writes[i]) assign(e->args[i], "", s, true);  // an out argument: its value is the callee's
+        if (writes[i]) assign(e->args[i], "", s);  // an out argument: its value is the callee's
       return;
     }
     case ExprKind::ternary: {  // c ? a : b: c holds while a is evaluated, !c while b is
@@ -92,8 +153,15 @@ void ValueFlow::expr_in_target(const Expr* e, State& s) {
 }
 
 ValueFlow::State ValueFlow::merge(const State& a, const State& b) const {
-  State m = a;
-  for (const auto& [id, word] : b) m[id] = join(m[id], word);
+  // A slot one side has and the other does not is joined with what the other side's enclosing
+  // variable holds: t.spec set in one branch, t set whole in the other.
+  auto word = [](const State& s, const Slot& slot) {
+    const std::string* w = lookup(s, slot);
+    return w ? *w : std::string();
+  };
+  State m;
+  for (const State* side : {&a, &b})
+    for (const auto& entry : *side) m[entry.first] = join(word(a, entry.first), word(b, entry.first));
   return m;
 }
 
@@ -103,7 +171,7 @@ void ValueFlow::stmt(const Stmt* st, State& s) {
     case StmtKind::declaration:
       for (const VarInit& v : st->vars) {
         expr(v.init, s);
-        if (v.symbol && v.symbol->kind == SymbolKind::local) s[v.symbol->id] = v.init ? value_of(v.init, s) : "";
+        if (v.symbol && v.symbol->kind == SymbolKind::local) write({v.symbol->id, ""}, true, v.init ? value_of(v.init, s) : "", s);
       }
       return;
     case StmtKind::compound: {

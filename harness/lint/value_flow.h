@@ -15,7 +15,10 @@ namespace sc::lint {
 
 class ValueFlow {
  public:
-  using State = std::map<int, std::string>;  // local symbol id -> its value's word
+  // What a local, or a member of a local struct, holds: its symbol id and the member path
+  // ("" for the whole variable, "spec" for t.spec, "a.b" for t.a.b).
+  using Slot = std::pair<int, std::string>;
+  using State = std::map<Slot, std::string>;  // slot -> its value's word
 
   explicit ValueFlow(const TranslationUnit& ast) : ast_(ast) {}
   virtual ~ValueFlow() = default;
@@ -32,6 +35,9 @@ class ValueFlow {
   virtual void at_call(const Expr& call, const State& s) = 0;
 
   const TranslationUnit& ast() const { return ast_; }
+  // The word `e` holds when it is a local or a member of one (t.spec): that member's word, else
+  // that of the nearest enclosing member or variable assigned whole. False for anything else.
+  bool held(const Expr* e, const State& s, std::string& word) const;
   // The conditions known to hold where the walk is: those of the enclosing ifs' then branches
   // and ternaries' first choices, each && split into its parts; negated, each || split, those
   // of the enclosing else branches and ternaries' second choices, and, after an
@@ -44,7 +50,8 @@ class ValueFlow {
 
  private:
   void hold(const Expr* condition, bool negated = false);
-  void assign(const Expr* target, const std::string& value, State& s, bool whole);
+  void assign(const Expr* target, const std::string& value, State& s);
+  void write(const Slot& slot, bool whole, const std::string& value, State& s);
   void expr(const Expr* e, State& s);
   void expr_in_target(const Expr* e, State& s);
   void stmt(const Stmt* st, State& s);

@@ -4,10 +4,11 @@
 // NaN, 0 or garbage. Like D3D's X3571 ("pow(f, e) will not work for negative f").
 //
 // It reports a base that is negative by construction where nothing clamps it: a dot product,
-// a negation, a sine or cosine, a direction (normalize, reflect, cross), or a
-// local whose value at the call is one of those, followed through the function's assignments
-// in order (`s = dot(v, r); s = max(s, 0.0); pow(s, e)` is clamped). A uniform, an input or a
-// texel is not judged: only the application knows its range.
+// a negation, a sine or cosine, a direction (normalize, reflect, cross), or a local (or a
+// member of one) whose value at the call is one of those, followed through the function's
+// assignments in order (`s = dot(v, r); s = max(s, 0.0); pow(s, e)` is clamped); max() or
+// clamp() at a negative bound (-1.0) does not clamp. A uniform, an input or a texel is not
+// judged: only the application knows its range.
 #include <map>
 #include <set>
 
@@ -21,6 +22,9 @@ namespace {
 
 // Why a value may be negative; "" when nothing says it may.
 using Reason = std::string;
+const char kNegativeConstant[] = "a negative constant";
+// Ends a reason whose max() or clamp() has a negative lower bound: it clamps, just not at 0.
+const char kNegativeBound[] = " whose max() or clamp() has a negative lower bound";
 
 bool is_call(const Expr* e, std::initializer_list<const char*> names) {
   if (!e || e->kind != ExprKind::call || e->call != CallKind::builtin) return false;
@@ -70,15 +74,14 @@ class Walker : public ValueFlow {
     if (!e || depth > 32) return "";
     if (e->value) {
       for (double v : e->value->v)
-        if (v < 0) return "a negative constant";
+        if (v < 0) return kNegativeConstant;
       return "";
     }
     switch (e->kind) {
-      case ExprKind::name: {
-        const Symbol* sym = e->symbol;
-        if (!sym || sym->kind != SymbolKind::local) return "";
-        auto it = s.find(sym->id);
-        return it == s.end() ? "" : it->second;
+      case ExprKind::name:
+      case ExprKind::member: {  // a local or a member of one (t.spec = dot(n, l)); not a uniform's
+        std::string w;
+        return held(e, s, w) ? w : "";
       }
       case ExprKind::unary:
         if (e->op == Op::neg) return "a negation";
@@ -99,7 +102,10 @@ class Walker : public ValueFlow {
             Reason a = negative(e->args[0], s, depth + 1);
             return a.empty() ? negative(e->args[1], s, depth + 1) : a;
           }
-          case Op::mul: case Op::div: {
+          case Op::mul:
+            if (same_expr(e->args[0], e->args[1])) return "";  // s * s: a square
+            [[fallthrough]];
+          case Op::div: {
             Reason a = negative(e->args[0], s, depth + 1);
             return a.empty() ? negative(e->args[1], s, depth + 1) : a;
           }
@@ -120,8 +126,9 @@ class Walker : public ValueFlow {
     }
   }
 
-  // True when x + c >= 0 for a unit-range x: one component of a direction vector or a dot
-  // product (of unit vectors, in [-1, 1]), times k, with c >= |k|.
+  // True when x + c >= 0 for a unit-range x: one component of a direction vector, a dot
+  // product (of unit vectors, in [-1, 1]), a sine or a cosine, times k, with c >= |k|
+  // (0.5 + 0.5 * sin(time) is in [0, 1]).
   bool offset_covers(const Expr* x, double c, const State& s) const {
     double k = 1;
     if (x->kind == ExprKind::binary && x->op == Op::mul)
@@ -131,7 +138,7 @@ class Walker : public ValueFlow {
           break;
         }
     if (c < (k < 0 ? -k : k)) return false;
-    if (is_call(x, {"dot"})) return true;
+    if (is_call(x, {"dot", "sin", "cos"})) return true;
     return x->kind == ExprKind::swizzle && x->swizzle.size() == 1 && negative(x->args[0], s) == "a direction vector";
   }
 
@@ -170,7 +177,19 @@ class Walker : public ValueFlow {
       for (size_t i = 0; i < a.size() && i < 2; ++i)
         if (Reason r = negative(a[i], s, depth + 1); !r.empty()) return r;
     }
+    if (is_call(&e, {"max", "clamp"}) && a.size() >= 2) return below_bound(a[0], a[1], s, depth);
     return "";
+  }
+
+  // max(x, lo) and clamp(x, lo, hi) with a lower bound that may itself be negative (-1.0):
+  // they keep x from going below lo, not below zero. Only where x may be negative too (so
+  // clamp(u, -1.0, 1.0) of a uniform is not judged, nor a bound that is a uniform).
+  Reason below_bound(const Expr* x, const Expr* lo, const State& s, int depth) const {
+    const Reason rx = negative(x, s, depth + 1), rlo = negative(lo, s, depth + 1);
+    if (rx.empty() || rlo.empty()) return "";
+    // max() is symmetric: name what varies rather than the constant bound.
+    const Reason r = rx == kNegativeConstant ? rlo : rx;
+    return r.find(kNegativeBound) != std::string::npos ? r : r + kNegativeBound;
   }
 
   void check(const Expr& pow, const State& s) {
@@ -178,12 +197,15 @@ class Walker : public ValueFlow {
     if (base->type.is_error()) return;  // an unknown base proves nothing either way
     Reason why = guarded(base) ? "" : negative(base, s);
     if (why.empty() || !reported_.insert({pow.loc.line, pow.loc.column}).second) return;
-    std::string what = base->kind == ExprKind::name ? "'" + base->text + "' (" + why + ")" : why;
+    const std::string name = spelled_variable(base);  // s, t.spec
+    std::string what = name.empty() ? why : "'" + name + "' (" + why + ")";
+    const bool bounded = why.find(kNegativeBound) != std::string::npos;
     // pow(x, 2.0) squares a value whose sign is part of the formula: clamping it would be wrong.
     double y;
     const bool square = constant_value(pow.args[1], y) && y == 2.0;
     out_.add(unit_, pow.loc,
-             "pow() base may be negative: it is " + what + " and nothing clamps it (the result is undefined for x < 0); " +
+             "pow() base may be negative: it is " + what + (bounded ? "" : " and nothing clamps it") +
+                 " (the result is undefined for x < 0); " +
                  (square ? "to square it, write x * x" : "clamp it, e.g. pow(max(x, 0.0), y)"));
   }
 

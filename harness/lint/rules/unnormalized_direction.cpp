@@ -83,14 +83,13 @@ class Walker : public ValueFlow {
       case ExprKind::name: {
         const Symbol* sym = e->symbol;
         if (!sym) return "";
-        if (sym->kind == SymbolKind::local) {
-          auto it = s.find(sym->id);
-          return it == s.end() ? "" : it->second;
-        }
-        return interpolated(e, sym);
+        std::string w;
+        return held(e, s, w) ? w : interpolated(e, sym);
       }
-      case ExprKind::member:
-        return interpolated(e, base_symbol(e));
+      case ExprKind::member: {  // a member of a local (t.dir), else of an input block
+        std::string w;
+        return held(e, s, w) ? w : interpolated(e, base_symbol(e));
+      }
       case ExprKind::unary:
         return e->op == Op::neg || e->op == Op::plus ? word(e->args[0], s, depth + 1) : "";
       case ExprKind::binary:
