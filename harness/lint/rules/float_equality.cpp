@@ -3,7 +3,9 @@
 // a dot product, a local assigned one of those. Comparing an input, a uniform, a texel or a
 // constant with a constant (`if (mode == 1.0)`, `alpha == 0.0`, `depth != -1.0`) is how
 // shaders test flags, keys and sentinels, whose values are exact: not reported; nor is a
-// local compared with a constant it is also assigned (a "was it set" test).
+// local compared with a constant it is also assigned (a "was it set" test). A local is computed
+// when any write to it is: an assignment of arithmetic, an update (t *= 3.0), or a write to a
+// component the comparison reads (h.x = uv.x * 3.0; h.x == 1.0, not h.y == 1.0).
 #include <map>
 
 #include "core/rule_ids.h"
@@ -13,9 +15,69 @@
 namespace sc::lint {
 namespace {
 
+// One write to a local: an initializer or `=` (value), or an update that is arithmetic by
+// itself (`t *= 3.0`, `t++`: arithmetic); to the whole variable or to part of it (h.x = ...,
+// a[i] = ...: part).
+struct Def {
+  const Expr* value = nullptr;
+  bool arithmetic = false;
+  const Expr* part = nullptr;  // the swizzle or index written, null for the whole variable
+};
+
+// The part of a local `e` selects: the swizzle or index right above the local's name, with
+// the local's symbol id; null (and -1) when `e` is not one. h.x -> (h, .x); m[1].y -> (m, [1]).
+const Expr* local_part(const Expr* e, int& id) {
+  id = -1;
+  const Expr* part = nullptr;
+  while (e && (e->kind == ExprKind::swizzle || e->kind == ExprKind::index)) {
+    part = e;
+    e = e->args[0];
+  }
+  if (!part || !e || e->kind != ExprKind::name || !e->symbol || e->symbol->kind != SymbolKind::local) return nullptr;
+  id = e->symbol->id;
+  return part;
+}
+
+// True when two parts may share a component: .xy and .y do, .x and .z do not; an index may be any.
+bool overlap(const Expr* a, const Expr* b) {
+  if (!a || !b || a->kind != ExprKind::swizzle || b->kind != ExprKind::swizzle) return true;
+  for (int c : a->swizzle)
+    for (int d : b->swizzle)
+      if (c == d) return true;
+  return false;
+}
+
+// Every write to each local (by symbol id), whole or in part, in source order.
+std::map<int, std::vector<Def>> definitions(const TranslationUnit& unit) {
+  std::map<int, std::vector<Def>> defs;
+  auto local = [](const Expr* e) {
+    return e && e->kind == ExprKind::name && e->symbol && e->symbol->kind == SymbolKind::local ? e->symbol->id : -1;
+  };
+  auto add = [&](const Expr* target, Def d) {
+    int id = local(target);
+    if (id < 0) d.part = local_part(target, id);
+    if (id >= 0) defs[id].push_back(d);
+  };
+  walk_stmts(unit, [&](const Stmt& s) {
+    for (const VarInit& v : s.vars)
+      if (v.init && v.symbol->kind == SymbolKind::local) defs[v.symbol->id].push_back({v.init});
+    for (const Expr* root : own_exprs(s))
+      walk_exprs(root, [&](const Expr& e, const std::vector<const Expr*>&) {
+        const bool update = e.op == Op::add_assign || e.op == Op::sub_assign || e.op == Op::mul_assign ||
+                            e.op == Op::div_assign || is_increment(e.op);
+        if (e.kind == ExprKind::assign && e.op == Op::assign) add(e.args[0], {e.args[1]});
+        else if ((e.kind == ExprKind::assign || e.kind == ExprKind::unary || e.kind == ExprKind::postfix) && update)
+          add(e.args[0], {nullptr, true});
+        return true;
+      });
+    return true;
+  });
+  return defs;
+}
+
 class Computed {
  public:
-  explicit Computed(const TranslationUnit& unit) : defs_(local_definitions(unit)) {}
+  explicit Computed(const TranslationUnit& unit) : defs_(definitions(unit)) {}
 
   // True when `e` is the result of floating-point arithmetic (not a constant, a variable
   // read as it came in, a texel, or a conversion of an integer).
@@ -40,18 +102,16 @@ class Computed {
           if (e->text == exact) return false;
         return true;
       case ExprKind::swizzle:
-      case ExprKind::index:
+      case ExprKind::index: {
+        int id;
+        if (const Expr* part = local_part(e, id)) return assigned_computed(id, part, depth);
         return (*this)(e->args[0], depth + 1);
+      }
       case ExprKind::ternary:
         return (*this)(e->args[1], depth + 1) || (*this)(e->args[2], depth + 1);
       case ExprKind::name: {
         const Symbol* s = e->symbol;
-        if (!s || s->kind != SymbolKind::local) return false;
-        auto it = defs_.find(s->id);
-        if (it == defs_.end()) return false;
-        for (const Expr* d : it->second)
-          if ((*this)(d, depth + 1)) return true;
-        return false;
+        return s && s->kind == SymbolKind::local && assigned_computed(s->id, nullptr, depth);
       }
       default:
         return false;
@@ -67,15 +127,27 @@ class Computed {
     if (!e || e->kind != ExprKind::name || !e->symbol || e->symbol->kind != SymbolKind::local) return false;
     auto it = defs_.find(e->symbol->id);
     if (it == defs_.end()) return false;
-    for (const Expr* d : it->second)
-      if (d->value)
-        for (double v : d->value->v)
+    for (const Def& d : it->second)
+      if (d.value && d.value->value)
+        for (double v : d.value->value->v)
           if (v == k) return true;
     return false;
   }
 
  private:
-  std::map<int, std::vector<const Expr*>> defs_;
+  // True when local `id`, read whole (part null) or in `part`, may hold a computed value: a
+  // write to it or to an overlapping part is arithmetic (h.x = uv.x * 3.0; t *= 3.0).
+  bool assigned_computed(int id, const Expr* part, int depth) const {
+    auto it = defs_.find(id);
+    if (it == defs_.end()) return false;
+    for (const Def& d : it->second) {
+      if (part && d.part && !overlap(part, d.part)) continue;
+      if (d.arithmetic || (*this)(d.value, depth + 1)) return true;
+    }
+    return false;
+  }
+
+  std::map<int, std::vector<Def>> defs_;
 };
 
 class FloatEquality : public Rule {
