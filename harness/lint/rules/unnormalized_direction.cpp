@@ -5,19 +5,21 @@
 // the light is as bright as it is far away, and interpolation shortens a normal between the
 // vertices, which darkens the middle of each face.
 //
-// Judged by data flow, followed through the function's locals in order (lint/value_flow.h):
-// a value is a unit direction (normalize(), reflect() of unit vectors, faceforward), or not one
-// by construction: the difference of two vec3 variables (a point minus a point: lightPos -
-// FragPos), the sum or difference of two directions (a halfway vector), or, in a fragment
-// shader, a vec3 input whose name says it is a normal or a direction (Normal, fs_in.lightDir),
-// which interpolation shortens. It reports such an argument of dot(), or the normal of a
-// reflect() (whose incident vector keeps its length in the reflection, reported where that
-// meets a dot()), when the other argument is a direction too, so dot(color, luma weights),
-// dot(d, d) and a uniform direction (the application may normalize it) are not judged, nor a
-// dot() that projects onto a basis (the components of vec3(dot(v, t), dot(v, b), dot(v, n)),
-// where the length is kept on purpose).
+// Judged by data flow, followed through the function's locals (and the members of local
+// structs) in order (lint/value_flow.h): a value is a unit direction (normalize(), reflect() of
+// unit vectors, faceforward), or not one by construction: the difference of two vec3 variables
+// (a point minus a point: lightPos - FragPos), the sum or difference of two directions (a
+// halfway vector), or, in a fragment shader, a vec3 input whose name says it is a normal or a
+// direction (Normal, fs_in.lightDir, Normal.xyz), which interpolation shortens (not a flat
+// one). It reports such an argument of dot(), or the normal of a reflect() (whose incident
+// vector keeps its length in the reflection, reported where that meets a dot()), when the
+// other argument is a direction too, so dot(color, luma weights), dot(d, d) and a uniform
+// direction (the application may normalize it) are not judged, nor a dot() that projects onto
+// a basis (the components of vec3(dot(v, t), dot(v, b), dot(v, n)), where the length is kept
+// on purpose).
 #include <cctype>
 #include <set>
+#include <vector>
 
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
@@ -43,6 +45,22 @@ bool is_input(const Symbol* s) {
   if (!s) return false;
   if (s->kind == SymbolKind::block_member && s->block) s = s->block;
   return s->kind == SymbolKind::global && (s->qualifiers.storage == Storage::in || s->qualifiers.storage == Storage::varying);
+}
+
+// A `flat` input, or a flat member of an input block: one vertex's value, not interpolated.
+bool is_flat(const Expr* e, const Symbol* s) {
+  auto flat = [](const Qualifiers& q) { return q.interpolation == Interpolation::flat; };
+  if (!s) return false;
+  if (flat(s->qualifiers)) return true;  // also a member of an anonymous block: it has the member's
+  if (e->kind != ExprKind::member || e->args.empty()) return false;
+  const StructInfo* block = e->args[0]->type.fields;
+  return block && e->field >= 0 && e->field < static_cast<int>(block->fields.size()) &&
+         flat(block->fields[e->field].qualifiers);
+}
+
+// v.xyz of a vec3: the vector itself.
+bool is_whole_swizzle(const Expr* e) {
+  return e && e->kind == ExprKind::swizzle && is_vec3(e) && is_vec3(e->args[0]) && e->swizzle == std::vector<int>{0, 1, 2};
 }
 
 // A variable (or a member, component or element of one): what a point or a direction is held in.
@@ -92,6 +110,8 @@ class Walker : public ValueFlow {
       }
       case ExprKind::unary:
         return e->op == Op::neg || e->op == Op::plus ? word(e->args[0], s, depth + 1) : "";
+      case ExprKind::swizzle:  // Normal.xyz is Normal
+        return is_whole_swizzle(e) ? word(e->args[0], s, depth + 1) : "";
       case ExprKind::binary:
         if (e->op == Op::add || e->op == Op::sub) return combined(e->op, e->args[0], e->args[1], s, depth);
         return "";
@@ -116,9 +136,10 @@ class Walker : public ValueFlow {
     }
   }
 
-  // A fragment shader's vec3 input named as a normal or a direction: interpolation shortens it.
+  // A fragment shader's vec3 input named as a normal or a direction: interpolation shortens it
+  // (not a flat one: it is one vertex's value, as long as that was).
   std::string interpolated(const Expr* e, const Symbol* sym) const {
-    if (unit_.stage != Stage::fragment || !is_vec3(e) || !is_input(sym)) return "";
+    if (unit_.stage != Stage::fragment || !is_vec3(e) || !is_input(sym) || is_flat(e, sym)) return "";
     const std::string& name = e->kind == ExprKind::member ? e->text : sym->name;
     if (!says_direction(name)) return "";
     return "an interpolated input: interpolation between the vertices shortens it";
@@ -159,7 +180,9 @@ class Walker : public ValueFlow {
     if (!is_vec3(arg) || !reported_.insert({arg->begin.line, arg->begin.column}).second) return;
     // A variable once, where it is first used: its other uses have the same cause and fix.
     if (arg->kind == ExprKind::name && arg->symbol && !reported_symbols_.insert(arg->symbol).second) return;
-    const std::string name = spelled_variable(arg);
+    const std::string name = is_whole_swizzle(arg) && !spelled_variable(arg->args[0]).empty()
+                                 ? spelled_variable(arg->args[0]) + "." + arg->text  // 'Normal.xyz'
+                                 : spelled_variable(arg);
     const bool named = !name.empty();
     const std::string shown = named ? "'" + name + "'" : "a vector";
     const char* what = call.text == "dot" ? "the cosine dot() gives is scaled by its length"
