@@ -11,6 +11,15 @@
 namespace sc::lint {
 namespace {
 
+// True when a stage reads a uniform named `name`: only a uniform counts, since GL matches
+// uniforms with uniforms across stages, and a vertex input or a varying of that name is
+// another variable (a `tint` attribute read does not read `uniform vec3 tint`).
+bool reads_uniform(const GlobalUse& use, const std::string& name) {
+  for (const Symbol* s : use.read)
+    if (s->name == name && s->qualifiers.storage == Storage::uniform && !s->is_block()) return true;
+  return false;
+}
+
 class UnusedUniform : public Rule {
  public:
   const char* id() const override { return rule_id::kUnusedUniform; }
@@ -38,7 +47,7 @@ class UnusedUniform : public Rule {
       const std::string& name = s->name;
       if (name.empty()) continue;
       bool read = false;
-      for (const GlobalUse& u : uses) read = read || u.reads(name);
+      for (const GlobalUse& u : uses) read = read || reads_uniform(u, name);
       if (read) continue;
       if (alone) {
         out.add(unit, s->loc,
