@@ -38,29 +38,45 @@ bool always_exits(const Stmt* s) {
 }  // namespace
 
 namespace {
-// The slot an l-value is rooted at: t.a.b -> {t, "a.b"}. A swizzle or an index writes part of
-// the slot below it (v.x, terms[0], lights[i].dir: of v, terms, lights); `whole` says whether
-// all of the slot is written. False when `e` is not rooted at a local.
-bool slot_of(const Expr* e, ValueFlow::Slot& slot, bool& whole) {
+// The slot a member chain of a local names: t.a.b -> {t, "a.b"}. False for anything else.
+bool chain_slot(const Expr* e, ValueFlow::Slot& slot) {
   if (!e) return false;
-  switch (e->kind) {
-    case ExprKind::name:
-      if (!e->symbol || e->symbol->kind != SymbolKind::local) return false;
-      slot = {e->symbol->id, ""};
-      whole = true;
-      return true;
-    case ExprKind::member:
-      if (!slot_of(e->args[0], slot, whole)) return false;
-      if (whole) slot.second += (slot.second.empty() ? "" : ".") + e->text;
-      return true;
-    case ExprKind::swizzle:
-    case ExprKind::index:
-      if (!slot_of(e->args[0], slot, whole)) return false;
-      whole = false;
-      return true;
-    default:
-      return false;
+  if (e->kind == ExprKind::name) {
+    if (!e->symbol || e->symbol->kind != SymbolKind::local) return false;
+    slot = {e->symbol->id, ""};
+    return true;
   }
+  if (e->kind != ExprKind::member || !chain_slot(e->args[0], slot)) return false;
+  slot.second += (slot.second.empty() ? "" : ".") + e->text;
+  return true;
+}
+
+// The slot of one component of a chain's vector: v.y -> {v, "#1"}, t.n.x -> {t, "n#0"}.
+ValueFlow::Slot component(ValueFlow::Slot chain, int c) {
+  chain.second += "#" + std::to_string(c);
+  return chain;
+}
+
+// The slots an l-value writes whole: the chain (t.a), or the components of its swizzle (v.xy
+// writes v's x and y); false with `part` set where it writes part of the chain below an index
+// (terms[0], lights[i].dir: of terms, lights). False when `e` is not rooted at a local.
+bool written_slots(const Expr* e, std::vector<ValueFlow::Slot>& slots, ValueFlow::Slot& part) {
+  ValueFlow::Slot chain;
+  if (chain_slot(e, chain)) {
+    slots = {chain};
+    return true;
+  }
+  if (e && e->kind == ExprKind::swizzle && chain_slot(e->args[0], chain)) {
+    for (int c : e->swizzle) slots.push_back(component(chain, c));
+    return true;
+  }
+  slots.clear();
+  while (e && (e->kind == ExprKind::swizzle || e->kind == ExprKind::index || e->kind == ExprKind::member)) {
+    e = e->args[0];
+    if (chain_slot(e, part)) return false;
+  }
+  part = {-1, ""};
+  return false;
 }
 
 // The word of `slot`, or of the nearest enclosing member or variable that has one.
@@ -69,42 +85,63 @@ const std::string* lookup(const ValueFlow::State& s, ValueFlow::Slot slot) {
     auto it = s.find(slot);
     if (it != s.end()) return &it->second;
     if (slot.second.empty()) return nullptr;
-    const size_t dot = slot.second.rfind('.');
-    slot.second.resize(dot == std::string::npos ? 0 : dot);
+    const size_t cut = slot.second.find_last_of(".#");
+    slot.second.resize(cut == std::string::npos ? 0 : cut);
+  }
+}
+
+std::string word_at(const ValueFlow::State& s, const ValueFlow::Slot& slot) {
+  const std::string* w = lookup(s, slot);
+  return w ? *w : "";
+}
+
+// Forgets what is known below `slot` (its members and components): it is written whole.
+void erase_below(ValueFlow::State& s, const ValueFlow::Slot& slot) {
+  for (const char* sep : {".", "#"}) {
+    const std::string prefix = slot.second.empty() ? "" : slot.second + sep;
+    for (auto it = s.lower_bound({slot.first, prefix});
+         it != s.end() && it->first.first == slot.first && it->first.second.compare(0, prefix.size(), prefix) == 0;)
+      it = s.erase(it);
   }
 }
 }  // namespace
 
 bool ValueFlow::held(const Expr* e, const State& s, std::string& word) const {
-  Slot slot;
-  bool whole;
-  if (!e || (e->kind != ExprKind::name && e->kind != ExprKind::member) || !slot_of(e, slot, whole) || !whole)
-    return false;
-  const std::string* w = lookup(s, slot);
-  word = w ? *w : "";
+  Slot chain;
+  if (e && e->kind == ExprKind::swizzle && chain_slot(e->args[0], chain)) {  // v.y: its components
+    word.clear();
+    for (int c : e->swizzle) word = join(word, word_at(s, component(chain, c)));
+    return true;
+  }
+  if (!chain_slot(e, chain)) return false;
+  // Read whole: what the chain holds, joined with what any of its components was given since.
+  word = word_at(s, chain);
+  const std::string prefix = chain.second + "#";
+  for (auto it = s.lower_bound({chain.first, prefix});
+       it != s.end() && it->first.first == chain.first && it->first.second.compare(0, prefix.size(), prefix) == 0; ++it)
+    word = join(word, it->second);
   return true;
 }
 
 void ValueFlow::assign(const Expr* target, const std::string& value, State& s) {
-  Slot slot;
-  bool whole;
-  if (slot_of(target, slot, whole)) write(slot, whole, value, s);
+  std::vector<Slot> slots;
+  Slot part;
+  if (written_slots(target, slots, part)) {
+    for (const Slot& slot : slots) write(slot, true, value, s);
+  } else if (part.first >= 0) {
+    write(part, false, value, s);
+  }
 }
 
 void ValueFlow::write(const Slot& slot, bool whole, const std::string& value, State& s) {
   if (!whole) {
-    // A write to one component keeps what the others may hold.
+    // A write to one element keeps what the others may hold.
     const std::string* before = lookup(s, slot);
     if (value.empty() && before && !before->empty()) return;
     s[slot] = value;
     return;
   }
-  // Written whole: what was known of its members is gone.
-  const std::string prefix = slot.second.empty() ? "" : slot.second + ".";
-  for (auto it = s.lower_bound({slot.first, prefix}); it != s.end() && it->first.first == slot.first;) {
-    if (it->first.second.compare(0, prefix.size(), prefix) != 0) break;
-    it = s.erase(it);
-  }
+  erase_below(s, slot);
   s[slot] = value;
 }
 
@@ -143,6 +180,7 @@ void ValueFlow::expr(const Expr* e, State& s) {
     }
     default:
       for (const Expr* a : e->args) expr(a, s);
+      if (e->kind == ExprKind::binary) at_binary(*e, s);
       return;
   }
 }

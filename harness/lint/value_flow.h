@@ -15,8 +15,9 @@ namespace sc::lint {
 
 class ValueFlow {
  public:
-  // What a local, or a member of a local struct, holds: its symbol id and the member path
-  // ("" for the whole variable, "spec" for t.spec, "a.b" for t.a.b).
+  // What a local, a member of a local struct or a component of a local vector holds: its
+  // symbol id and the path ("" for the whole variable, "spec" for t.spec, "a.b" for t.a.b,
+  // "#1" for v.y, "n#0" for t.n.x).
   using Slot = std::pair<int, std::string>;
   using State = std::map<Slot, std::string>;  // slot -> its value's word
 
@@ -33,10 +34,14 @@ class ValueFlow {
   virtual std::string join(const std::string& a, const std::string& b) const { return a.empty() ? b : a; }
   // Every call, after its arguments were walked, with the state before the call.
   virtual void at_call(const Expr& call, const State& s) = 0;
+  // Every binary operator (a == b, a + b ...), after its operands were walked.
+  virtual void at_binary(const Expr&, const State&) {}
 
   const TranslationUnit& ast() const { return ast_; }
-  // The word `e` holds when it is a local or a member of one (t.spec): that member's word, else
-  // that of the nearest enclosing member or variable assigned whole. False for anything else.
+  // The word `e` holds when it is a local, a member of one (t.spec) or a swizzle of one (v.y):
+  // that member's or component's word, else that of the nearest enclosing member or variable
+  // assigned whole; a vector read whole joins in what its components were given since. False
+  // for anything else.
   bool held(const Expr* e, const State& s, std::string& word) const;
   // The conditions known to hold where the walk is: those of the enclosing ifs' then branches
   // and ternaries' first choices, each && split into its parts; negated, each || split, those

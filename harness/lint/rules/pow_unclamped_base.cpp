@@ -116,7 +116,11 @@ class Walker : public ValueFlow {
         Reason a = negative(e->args[1], s, depth + 1);
         return a.empty() ? negative(e->args[2], s, depth + 1) : a;
       }
-      case ExprKind::swizzle:
+      case ExprKind::swizzle: {  // a component of a local as it was last written (d.x = 0.5)
+        std::string w;
+        if (held(e, s, w)) return w;
+        return negative(e->args[0], s, depth + 1);
+      }
       case ExprKind::index:
         return negative(e->args[0], s, depth + 1);
       case ExprKind::call:

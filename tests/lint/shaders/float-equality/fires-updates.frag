@@ -1,6 +1,6 @@
 #version 330 core
 // Locals made arithmetic after their declaration: by a compound assignment or an increment,
-// or by a write to the component that is compared.
+// or by a write to the component that is compared, and an update later in a loop body.
 in vec3 Normal;
 in vec2 uv;
 out vec4 FragColor;
@@ -25,5 +25,11 @@ void main()
     vec3 g = Normal;
     g.y /= 2.0;
     if (g.y == 0.5) c.r += 0.25; // EXPECT: note@:13 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+    // An update later in a loop body reaches the test on the next iteration.
+    float k = uv.y;
+    for (int i = 0; i < 4; ++i) {
+        if (k == 0.5) c.g += 0.25; // EXPECT: note@:15 float-equality "floating-point comparison with '==' of a computed value: exact equality is unreliable; compare with a tolerance, e.g. abs(a - b) < 1e-5"
+        k *= 0.5;
+    }
     FragColor = vec4(c, 1.0);
 }

@@ -1,9 +1,11 @@
 #version 330 core
 // Writes that leave the compared value exact: another component computed, a copied input
-// updated by a non-arithmetic operation. No finding.
+// updated by a non-arithmetic operation, a write after the test, an update an exact value
+// replaces (clamp). No finding.
 in vec3 Normal;
 in vec2 uv;
 flat in int id;
+uniform sampler2D tex;
 out vec4 FragColor;
 
 void main()
@@ -22,5 +24,18 @@ void main()
     int n = id;
     n += 2;
     if (n == 3) c.r += 0.5;
-    FragColor = vec4(c, 1.0);
+    // Two texels compared before one of them is moved on: the update comes after the test.
+    vec3 start = texture(tex, uv).xyz;
+    vec3 stop = texture(tex, uv + 0.5).xyz;
+    if (start == stop) discard;
+    start += (stop - start) * 0.5;
+    // An accumulated alpha clamped after each step: clamp() gives exactly 1.0 when saturated.
+    vec4 acc = vec4(0.0);
+    for (int i = 0; i < 8; ++i) {
+        if (acc.a == 1.0) break;
+        acc.a += uv.x * 0.25;
+        acc.a = clamp(acc.a, 0.0, 1.0);
+        acc.rgb += vec3(uv, 1.0) * 0.1;
+    }
+    FragColor = vec4(c + start + acc.rgb, 1.0);
 }
