@@ -193,13 +193,9 @@ void ValueFlow::expr_in_target(const Expr* e, State& s) {
 ValueFlow::State ValueFlow::merge(const State& a, const State& b) const {
   // A slot one side has and the other does not is joined with what the other side's enclosing
   // variable holds: t.spec set in one branch, t set whole in the other.
-  auto word = [](const State& s, const Slot& slot) {
-    const std::string* w = lookup(s, slot);
-    return w ? *w : std::string();
-  };
   State m;
   for (const State* side : {&a, &b})
-    for (const auto& entry : *side) m[entry.first] = join(word(a, entry.first), word(b, entry.first));
+    for (const auto& entry : *side) m[entry.first] = join(word_at(a, entry.first), word_at(b, entry.first));
   return m;
 }
 
@@ -209,7 +205,8 @@ void ValueFlow::stmt(const Stmt* st, State& s) {
     case StmtKind::declaration:
       for (const VarInit& v : st->vars) {
         expr(v.init, s);
-        if (v.symbol && v.symbol->kind == SymbolKind::local) write({v.symbol->id, ""}, true, v.init ? value_of(v.init, s) : "", s);
+        if (v.symbol && v.symbol->kind == SymbolKind::local)
+          write({v.symbol->id, ""}, true, v.init ? value_of(v.init, s) : "", s);
       }
       return;
     case StmtKind::compound: {

@@ -1,9 +1,10 @@
-// What each local variable holds as a function runs, for the rules that judge a value
-// by where it came from (pow-unclamped-base: "may be negative"; unnormalized-direction:
-// "may not be unit length"). A rule says what an expression's value is (a word, "" when
-// nothing is known) and is called at every call with the locals' values at that point;
-// the walk follows assignments in order, joins the branches of an if, and runs a loop
-// body twice so that what one iteration assigns reaches the next one's reads.
+// What each local variable (and each member and component of one) holds as a function runs,
+// for the rules that judge a value by where it came from (pow-unclamped-base: "may be negative";
+// unnormalized-direction: "may not be unit length"; float-equality: "computed"). A rule says
+// what an expression's value is (a word, "" when nothing is known) and is called at every call
+// (and binary operator) with the locals' values at that point; the walk follows assignments in
+// order, joins the branches of an if, and runs a loop body twice so that what one iteration
+// assigns reaches the next one's reads.
 #pragma once
 #include <map>
 #include <string>

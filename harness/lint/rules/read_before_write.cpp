@@ -83,9 +83,8 @@ Counter counter_of(const Stmt& loop) {
   } else {
     return {};
   }
-  const bool moves = (step->kind == ExprKind::unary || step->kind == ExprKind::postfix || step->kind == ExprKind::assign) &&
-                     (is_increment(step->op) || step->op == Op::add_assign || step->op == Op::sub_assign) &&
-                     is_counter(step->args[0], c);
+  const bool moves = !step->args.empty() && is_counter(step->args[0], c) &&
+                     (is_increment(step->op) || step->op == Op::add_assign || step->op == Op::sub_assign);
   return moves ? c : Counter{};
 }
 
@@ -262,10 +261,9 @@ class Walker {
   void report(const Expr& name, const std::string& reader) {
     const Symbol* s = name.symbol;
     if (!reported_.insert(s->id).second || quiet_) return;
+    const std::string by = reader.empty() ? "" : " (" + reader + ")";
     out_.add(unit_, name.loc,
-             "'" + s->name + "' is read before anything is written to it" + (reader.empty() ? "" : " (" + reader + ")") +
-                 ": its value is undefined",
-             s->name);
+             "'" + s->name + "' is read before anything is written to it" + by + ": its value is undefined", s->name);
   }
 
   // An assignment target: index expressions inside it are reads; the variable itself
