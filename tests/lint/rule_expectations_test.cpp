@@ -7,12 +7,14 @@
 // one when left out, absolute (12) or relative (+1, -2); what an item gives must match.
 // tests/lint/shaders/<rule-id>/ holds a firing input (fires.*) and a silent one
 // (silent*); a folder is linted the way the CLI lints it (same-stem pairs), case
-// files in it with --cases. The findings (related notes included) must match the
-// expectations exactly: no missing and no extra one from any rule, so each file is
-// clean for all the others.
+// files in it with --cases, and then the shaders no case names as files without cases
+// (so a silent_without_cases.frag beside case files is linted too). The findings
+// (related notes included) must match the expectations exactly: no missing and no
+// extra one from any rule, so each file is clean for all the others.
 #include <dirent.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -26,6 +28,7 @@
 #include "core/text_util.h"
 #include "lint/lint.h"
 #include "lint/rule_registry.h"
+#include "lint/stage.h"
 
 namespace {
 
@@ -126,7 +129,19 @@ sc::lint::LintResult lint_dir(const std::string& dir) {
   std::vector<std::string> cases;
   for (const auto& f : list_dir(dir))
     if (ends_with(f, ".yaml")) cases.push_back(dir + "/" + f);
-  return cases.empty() ? linter.lint_paths({dir}) : linter.lint_cases(cases);
+  if (cases.empty()) return linter.lint_paths({dir});
+  sc::lint::LintResult r = linter.lint_cases(cases);
+  // The cases lint only the pairs they name: lint the other shaders as the CLI lints files
+  // without --cases, or a file here would look tested and never be linted.
+  std::set<std::filesystem::path> linted;
+  for (const std::string& p : r.paths) linted.insert(std::filesystem::weakly_canonical(p));
+  std::vector<std::string> rest;
+  sc::lint::Stage stage;
+  for (const auto& f : list_dir(dir))
+    if (sc::lint::stage_from_path(f, stage) && !linted.count(std::filesystem::weakly_canonical(dir + "/" + f)))
+      rest.push_back(dir + "/" + f);
+  if (!rest.empty()) r.merge(linter.lint_paths(rest));
+  return r;
 }
 
 class RuleExpectations : public ::testing::TestWithParam<std::string> {};
