@@ -315,6 +315,29 @@ TEST(LabRules, RunAndGradeGetTheRulesOwnWords) {
   EXPECT_TRUE(check_cube_inputs("x.vert", "#version 330 core\nlayout(location = 9) in vec3 p;\nvoid main() {}\n").empty());
 }
 
+// One name classifier for vertex-input-location and texture-coordinates: whole parts of the
+// name, the last one that says anything deciding.
+TEST(LabRules, InputNamesAreReadByTheirParts) {
+  EXPECT_EQ(name_parts("aNormalMapTexCoords"), (std::vector<std::string>{"a", "normal", "map", "tex", "coords"}));
+  EXPECT_EQ(name_parts("in_texcoord0"), (std::vector<std::string>{"in", "texcoord", "0"}));
+  EXPECT_EQ(name_parts("inUV"), (std::vector<std::string>{"in", "uv"}));
+  EXPECT_EQ(name_parts("UVCoords"), (std::vector<std::string>{"uv", "coords"}));
+  EXPECT_EQ(name_parts("aUVs"), (std::vector<std::string>{"a", "uvs"}));
+  EXPECT_EQ(name_parts("TEXCOORD1"), (std::vector<std::string>{"texcoord", "1"}));
+  auto named = [](const char* n) -> std::string {
+    const sc::CubeAttribute* a = named_cube_attribute(n);
+    return a ? a->name : "";
+  };
+  for (const char* n : {"aPos", "inPosition", "a_position", "POSITION", "vertexPosition", "vertexposition"})
+    EXPECT_EQ(named(n), "aPos") << n;
+  for (const char* n : {"aNormal", "vertexNormal", "in_normal", "aNorm", "normalIn"}) EXPECT_EQ(named(n), "aNormal") << n;
+  for (const char* n : {"aTexCoords", "aTexCoord", "in_texcoord", "TEXCOORD0", "aUV", "aTex", "inUV", "uv0", "aUVs",
+                        "aNormalMapTexCoords", "vertexUV"})
+    EXPECT_EQ(named(n), "aTexCoords") << n;
+  for (const char* n : {"aExposure", "aComposite", "aColor", "aVertex", "vertexColor", "aTexIndex", "aNormalMap", "apos"})
+    EXPECT_EQ(named(n), "") << n;
+}
+
 TEST(Isolation, AGlslangCrashLosesNothing) {
   // glslang 12 segfaults on an atomic function given an r-value (glslang's Test/spv.atomicRvalue.error.vert;
   // this is our own reproduction). Whatever glslang does with it, the run goes on.

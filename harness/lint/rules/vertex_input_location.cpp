@@ -4,9 +4,10 @@
 // location reads positions; GL says nothing and every case fails without a message. A lab
 // rule: it judges a shader against the cube, so it runs where the shader is drawn on it
 // (run, grade, lint --cases), not on every file.
-#include <algorithm>
 #include <cctype>
 #include <iterator>
+#include <set>
+#include <utility>
 
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
@@ -18,9 +19,47 @@
 namespace sc::lint {
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+bool is_upper(char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; }
+bool is_lower(char c) { return std::islower(static_cast<unsigned char>(c)) != 0; }
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// Where a new part starts at name[i]: after a lower-case letter (aPos), between letters and
+// digits (uv0), and at the last capital of an acronym before a word (UVCoords -> UV Coords;
+// not UVs, a plural).
+bool starts_part(const std::string& n, size_t i) {
+  const char p = n[i - 1], c = n[i];
+  if (is_digit(p) != is_digit(c)) return true;
+  if (is_lower(p) && is_upper(c)) return true;
+  if (!is_upper(p) || !is_upper(c) || i + 1 >= n.size() || !is_lower(n[i + 1])) return false;
+  const bool plural = n[i + 1] == 's' && (i + 2 >= n.size() || !is_lower(n[i + 2]));
+  return !plural;
+}
+
+// Words of attribute names, by the attribute (kCubeAttributes' index) they name.
+int attribute_word(const std::string& part) {
+  static const std::set<std::string> positions = {"pos", "position", "positions"};
+  static const std::set<std::string> normals = {"normal", "normals", "norm", "nrm"};
+  static const std::set<std::string> texcoords = {"tex", "texcoord", "texcoords", "texture", "uv", "uvs"};
+  if (positions.count(part)) return 0;
+  if (normals.count(part)) return 1;
+  if (texcoords.count(part)) return 2;
+  // Run-together lower-case names (vertexposition, intexcoord): the long words only, so no
+  // short one matches inside another word.
+  for (const auto& [word, at] : {std::pair<const char*, int>{"position", 0}, {"normal", 1}, {"texcoord", 2}}) {
+    std::string w = word;
+    if (part.size() > w.size() && (part.compare(part.size() - w.size(), w.size(), w) == 0 ||
+                                   (part.back() == 's' && part.compare(part.size() - w.size() - 1, w.size(), w) == 0)))
+      return at;
+  }
+  return -1;
+}
+
+// Parts that say nothing of what an input holds: a prefix (in, a), an index, a space, the
+// "coords" of "tex coords".
+bool filler_part(const std::string& part) {
+  static const std::set<std::string> filler = {"a",     "in",         "input",       "attr", "attrib", "coord",
+                                               "coords", "coordinate", "coordinates", "os",   "ws",     "ms"};
+  return filler.count(part) || is_digit(part[0]);
 }
 
 // "positions at 0, normals at 1 and texture coordinates at 2", from the table.
@@ -32,19 +71,6 @@ std::string fed_list() {
     s += std::string(kCubeAttributes[i].what) + " at " + std::to_string(kCubeAttributes[i].location);
   }
   return s;
-}
-
-// The attribute an input's name says it is: the chapters' name without its 'a' ("pos",
-// "normal", "texcoord") inside the input's name (aNormal, inPosition, texCoords); null when
-// the name says none.
-const CubeAttribute* named_attribute(const std::string& name) {
-  const std::string n = lower(name);
-  for (const CubeAttribute& a : kCubeAttributes) {
-    std::string stem = lower(std::string(a.name).substr(1));
-    if (stem.size() > 3 && stem.back() == 's') stem.pop_back();
-    if (n.find(stem) != std::string::npos) return &a;
-  }
-  return nullptr;
 }
 
 class VertexInputLocation : public Rule {
@@ -72,6 +98,32 @@ class VertexInputLocation : public Rule {
 
 }  // namespace
 
+std::vector<std::string> name_parts(const std::string& name) {
+  std::vector<std::string> parts;
+  bool open = false;
+  for (size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (!std::isalnum(static_cast<unsigned char>(c))) {
+      open = false;
+      continue;
+    }
+    if (!open || starts_part(name, i)) parts.emplace_back();
+    open = true;
+    parts.back() += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return parts;
+}
+
+const CubeAttribute* named_cube_attribute(const std::string& name) {
+  const std::vector<std::string> parts = name_parts(name);
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    const int at = attribute_word(*it);
+    if (at >= 0) return &kCubeAttributes[at];
+    if (!filler_part(*it)) return nullptr;  // aTexIndex: an index, whatever it indexes
+  }
+  return nullptr;
+}
+
 std::vector<CubeInputProblem> cube_input_problems(const TranslationUnit& vertex) {
   std::vector<CubeInputProblem> out;
   GlobalUse use = global_use(vertex);
@@ -83,7 +135,7 @@ std::vector<CubeInputProblem> cube_input_problems(const TranslationUnit& vertex)
     const CubeAttribute* fed = nullptr;
     for (const CubeAttribute& a : kCubeAttributes)
       if (a.location == at) fed = &a;
-    const CubeAttribute* named = named_attribute(s->name);
+    const CubeAttribute* named = named_cube_attribute(s->name);
     const std::string use_instead =
         named ? ": use layout (location = " + std::to_string(named->location) + ")" : std::string();
     std::string msg;

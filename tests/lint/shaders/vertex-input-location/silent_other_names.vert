@@ -1,6 +1,6 @@
 #version 330 core
-// Names that say no cube attribute, at locations the cube feeds: judged by location only,
-// and these locations are fed (aVertex reads positions, aUV texture coordinates).
+// A name that says no cube attribute (aVertex), judged by its location only, and a short one
+// (aUV: texture coordinates) at its own location: both locations are fed.
 layout (location = 0) in vec3 aVertex;
 layout (location = 2) in vec2 aUV;
 out vec3 vColor;
