@@ -1,0 +1,3 @@
+# Drawn on the cube.
+name: texcoords-legacy
+shaders: {vertex: fires_legacy.vert, fragment: fires_legacy.frag}

@@ -1,0 +1,3 @@
+# Drawn on the cube.
+name: texcoords-parts
+shaders: {vertex: fires_parts.vert, fragment: fires_parts.frag}
