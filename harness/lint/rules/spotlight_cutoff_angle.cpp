@@ -8,9 +8,14 @@
 #include <cctype>
 #include <cstdio>
 #include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "core/rule_ids.h"
 #include "lint/ast_util.h"
+#include "lint/cube_inputs.h"
 #include "lint/rules/rules.h"
 
 namespace sc::lint {
@@ -26,7 +31,15 @@ std::string spelled(const Expr* e) {
   if (!e) return "";
   switch (e->kind) {
     case ExprKind::name: return e->text;
-    case ExprKind::member: return spelled(e->args[0]) + "." + e->text;
+    case ExprKind::member:
+    case ExprKind::swizzle: {
+      const std::string base = spelled(e->args[0]);
+      return base.empty() ? "" : base + "." + e->text;
+    }
+    case ExprKind::index: {  // lights[i].cutOff, not ".cutOff"
+      const std::string base = spelled(e->args[0]), at = spelled(e->args[1]);
+      return base.empty() ? "" : base + "[" + (at.empty() ? "..." : at) + "]";
+    }
     case ExprKind::literal: return e->text;
     case ExprKind::call: return e->text + "(...)";
     default: return "";
@@ -34,6 +47,34 @@ std::string spelled(const Expr* e) {
 }
 
 enum class Kind { unknown, cosine, angle };
+
+// What a variable's or member's name says it holds, by its parts (lint/cube_inputs.h splits
+// them): cosTheta and cosCutoff are cosines, cutoffAngle, coneDeg and outerRad angles (the
+// "cutoff" in cutoffAngle does not make it a cosine), and a cut-off otherwise is the chapters'
+// cosine (light.cutOff, spotCutoff).
+Kind named_kind(const std::string& name) {
+  static const std::set<std::string> cosine = {"cos", "cosine"};
+  static const std::set<std::string> angle = {"angle", "angles", "deg", "degree", "degrees", "rad", "radian", "radians"};
+  const std::vector<std::string> parts = name_parts(name);
+  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return cosine.count(p) > 0; }))
+    return Kind::cosine;
+  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return angle.count(p) > 0; }))
+    return Kind::angle;
+  return lower(name).find("cutoff") != std::string::npos ? Kind::cosine : Kind::unknown;
+}
+
+// The initializers of file-scope variables (const float cutOff = 12.5;), by symbol id.
+std::map<int, const Expr*> global_initializers(const TranslationUnit& unit) {
+  std::map<int, const Expr*> out;
+  for (const GlobalDecl& d : unit.decls)
+    if (d.kind == GlobalDecl::Kind::variables && d.vars)
+      for (const VarInit& v : d.vars->vars)
+        if (v.symbol && v.init) out[v.symbol->id] = v.init;
+  return out;
+}
+
+// dot(v, v) is a squared length (a distance test), not a cosine.
+bool is_squared_length(const Expr& dot) { return dot.args.size() == 2 && same_expr(dot.args[0], dot.args[1]); }
 
 class SpotlightCutoffAngle : public Rule {
  public:
@@ -52,6 +93,7 @@ class SpotlightCutoffAngle : public Rule {
     const TranslationUnit* ast = unit.ast();
     if (!ast) return;
     const auto defs = local_definitions(*ast);
+    const auto inits = global_initializers(*ast);
     // What a value is: a cosine (dot(), a cut-off uniform), an angle (degrees, radians(), acos()), or unknown.
     std::function<Kind(const Expr*, int)> kind = [&](const Expr* e, int depth) -> Kind {
       if (!e || depth > 8) return Kind::unknown;
@@ -64,20 +106,26 @@ class SpotlightCutoffAngle : public Rule {
         case ExprKind::call:
           // dot() of two directions; dot(colour, vec3(0.2126, 0.7152, 0.0722)) is a luminance.
           if (is_builtin_call(*e, "dot"))
-            return e->args.size() == 2 && !e->args[0]->value && !e->args[1]->value ? Kind::cosine : Kind::unknown;
+            return e->args.size() == 2 && !e->args[0]->value && !e->args[1]->value && !is_squared_length(*e)
+                       ? Kind::cosine
+                       : Kind::unknown;
           if (is_builtin_call(*e, "cos")) return Kind::cosine;
           if (is_builtin_call(*e, "radians") || is_builtin_call(*e, "acos")) return Kind::angle;
           return Kind::unknown;
-        case ExprKind::member: {
-          const std::string m = lower(e->text);
-          return m.find("cutoff") != std::string::npos ? Kind::cosine : Kind::unknown;
-        }
+        case ExprKind::member:
+          return named_kind(e->text);
         case ExprKind::name: {
-          if (e->symbol && e->symbol->kind == SymbolKind::global) {
-            const std::string n = lower(e->text);
-            return n.find("cutoff") != std::string::npos ? Kind::cosine : Kind::unknown;
+          if (!e->symbol) return Kind::unknown;
+          if (e->symbol->kind == SymbolKind::global) {
+            // Its value first: const float cutOff = 12.5 is an angle, whatever its name says.
+            auto init = inits.find(e->symbol->id);
+            const Kind k = init != inits.end() ? kind(init->second, depth + 1) : Kind::unknown;
+            return k != Kind::unknown ? k : named_kind(e->text);
           }
-          auto it = e->symbol ? defs.find(e->symbol->id) : defs.end();
+          // A member of an anonymous uniform block, a parameter: only the name tells.
+          if (e->symbol->kind == SymbolKind::block_member || e->symbol->kind == SymbolKind::parameter)
+            return named_kind(e->text);
+          auto it = defs.find(e->symbol->id);
           if (it == defs.end() || it->second.empty()) return Kind::unknown;
           Kind k = kind(it->second.front(), depth + 1);
           for (const Expr* d : it->second)
@@ -96,12 +144,14 @@ class SpotlightCutoffAngle : public Rule {
       const Expr* cosine = a == Kind::cosine ? e.args[0] : e.args[1];
       const Expr* angle = a == Kind::angle ? e.args[0] : e.args[1];
       const std::string c = spelled(cosine), g = spelled(angle);
-      const std::string verb = e.op == Op::sub ? "subtracted from" : "compared with";
+      const std::string qc = c.empty() ? "a cosine" : "'" + c + "'", qg = g.empty() ? "an angle" : "'" + g + "'";
+      // theta - radians(17.5): the angle is subtracted from the cosine, not the other way.
+      const std::string what = e.op != Op::sub   ? qc + " is a cosine but is compared with " + qg + ", an angle"
+                               : cosine == e.args[0] ? qg + ", an angle, is subtracted from " + qc + ", a cosine"
+                                                     : qc + " is a cosine but is subtracted from " + qg + ", an angle";
       out.add(unit, e.loc,
-              "'" + (c.empty() ? std::string("a cosine") : c) + "' is a cosine but is " + verb + " '" +
-                  (g.empty() ? std::string("an angle") : g) +
-                  "', an angle: compare cosines (theta > light.cutOff, with cutOff = cos(radians(12.5)) set by the "
-                  "program), not degrees or radians",
+              what + ": compare cosines (theta > light.cutOff, with cutOff = cos(radians(12.5)) set by the program), "
+                     "not degrees or radians",
               c);
       return true;
     });

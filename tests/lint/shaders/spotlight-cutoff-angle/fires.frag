@@ -17,6 +17,6 @@ void main()
     float angle = acos(theta);
     if (angle < light.cutOff) // EXPECT: warning@:15 spotlight-cutoff-angle "'light.cutOff' is a cosine but is compared with 'angle', an angle: compare cosines (theta > light.cutOff, with cutOff = cos(radians(12.5)) set by the program), not degrees or radians"
         color += light.diffuse;
-    float fade = clamp((theta - radians(17.5)) / 0.05, 0.0, 1.0); // EXPECT: warning@:31 spotlight-cutoff-angle "'theta' is a cosine but is subtracted from 'radians(...)', an angle: compare cosines (theta > light.cutOff, with cutOff = cos(radians(12.5)) set by the program), not degrees or radians"
+    float fade = clamp((theta - radians(17.5)) / 0.05, 0.0, 1.0); // EXPECT: warning@:31 spotlight-cutoff-angle "'radians(...)', an angle, is subtracted from 'theta', a cosine: compare cosines (theta > light.cutOff, with cutOff = cos(radians(12.5)) set by the program), not degrees or radians"
     FragColor = vec4(color * fade, 1.0);
 }
