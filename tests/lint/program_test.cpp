@@ -328,11 +328,12 @@ TEST(LabRules, InputNamesAreReadByTheirParts) {
     const sc::CubeAttribute* a = named_cube_attribute(n);
     return a ? a->name : "";
   };
-  for (const char* n : {"aPos", "inPosition", "a_position", "POSITION", "vertexPosition", "vertexposition"})
+  for (const char* n : {"aPos", "inPosition", "a_position", "POSITION", "vertexPosition", "vertexposition",
+                        "Position_VS_in", "position_in_view", "pos_eye", "vertexPosition_modelspace"})
     EXPECT_EQ(named(n), "aPos") << n;
   for (const char* n : {"aNormal", "vertexNormal", "in_normal", "aNorm", "normalIn"}) EXPECT_EQ(named(n), "aNormal") << n;
   for (const char* n : {"aTexCoords", "aTexCoord", "in_texcoord", "TEXCOORD0", "aUV", "aTex", "inUV", "uv0", "aUVs",
-                        "aNormalMapTexCoords", "vertexUV"})
+                        "aNormalMapTexCoords", "vertexUV", "TexCoord_VS_in", "texture_coordinates"})
     EXPECT_EQ(named(n), "aTexCoords") << n;
   for (const char* n : {"aExposure", "aComposite", "aColor", "aVertex", "vertexColor", "aTexIndex", "aNormalMap", "apos"})
     EXPECT_EQ(named(n), "") << n;

@@ -54,11 +54,16 @@ int attribute_word(const std::string& part) {
   return -1;
 }
 
-// Parts that say nothing of what an input holds: a prefix (in, a), an index, a space, the
-// "coords" of "tex coords".
+// Parts that say nothing of what an input holds: a prefix or stage (in, a, VS_in, varying), a
+// space it is in (position_in_view, pos_eye, vertexPosition_modelspace), an index, the "coords"
+// of "tex coords".
 bool filler_part(const std::string& part) {
-  static const std::set<std::string> filler = {"a",     "in",         "input",       "attr", "attrib", "coord",
-                                               "coords", "coordinate", "coordinates", "os",   "ws",     "ms"};
+  static const std::set<std::string> filler = {
+      "a",     "in",     "input",      "out",        "attr",      "attrib",     "attribute",  "varying",
+      "vs",    "fs",     "coord",      "coords",     "coordinate", "coordinates", "os",        "ws",
+      "ms",    "es",     "view",       "eye",        "world",     "model",      "object",     "local",
+      "clip",  "light",  "space",      "modelspace", "worldspace", "viewspace", "eyespace",   "objectspace",
+      "clipspace"};
   return filler.count(part) || is_digit(part[0]);
 }
 
