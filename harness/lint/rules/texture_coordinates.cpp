@@ -216,6 +216,16 @@ std::string advice(const TranslationUnit& f, const Varying& x, bool written) {
   return s + "pass the cube's texture coordinates on in a vec2 instead " + how;
 }
 
+// For coordinates written from one input that its name calls texture coordinates but whose
+// location the cube feeds with something else (layout (location = 1) in vec2 aTexCoord), the
+// declaration is the mistake: moving it fixes every use, whatever the output is used for.
+std::string source_advice(const TranslationUnit& f, const Varying& x, const std::vector<const Symbol*>& sources) {
+  const Symbol& s = *sources.front();
+  if (sources.size() != 1 || named_cube_attribute(s.name) != &kCubeAttributes[2]) return advice(f, x, true);
+  return "'" + s.name + "' is at location " + std::to_string(s.qualifiers.location()) + ", where the cube feeds " +
+         cube_attribute(s)->what + ": declare it at layout (location = 2)";
+}
+
 class TextureCoordinates : public Rule {
  public:
   const char* id() const override { return rule_id::kTextureCoordinates; }
@@ -266,7 +276,7 @@ class TextureCoordinates : public Rule {
       if (!c || c == &kCubeAttributes[2]) return;  // from the texture coordinates (or something we cannot tell)
     }
     report(vs, fs, call, x, "which the vertex shader writes from " + source_list(sources) +
-                                ", not from the cube's texture coordinates: " + advice(*fs.ast(), x, true),
+                                ", not from the cube's texture coordinates: " + source_advice(*fs.ast(), x, sources),
            reported, out);
   }
 
