@@ -54,7 +54,8 @@ enum class Kind { unknown, cosine, angle };
 // cosine (light.cutOff, spotCutoff).
 Kind named_kind(const std::string& name) {
   static const std::set<std::string> cosine = {"cos", "cosine"};
-  static const std::set<std::string> angle = {"angle", "angles", "deg", "degree", "degrees", "rad", "radian", "radians"};
+  static const std::set<std::string> angle = {"angle", "angles", "deg",    "degree",
+                                              "degrees", "rad",  "radian", "radians"};
   const std::vector<std::string> parts = name_parts(name);
   if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return cosine.count(p) > 0; }))
     return Kind::cosine;

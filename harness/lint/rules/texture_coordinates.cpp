@@ -80,9 +80,8 @@ void coordinate_inputs(const Expr* e, std::vector<std::pair<const Symbol*, std::
     out.push_back({s, member});
     return;
   }
-  if (e->kind == ExprKind::call && e->call != CallKind::constructor &&
-      (e->call != CallKind::builtin || e->text.rfind("texture", 0) == 0 || e->text.rfind("texel", 0) == 0))
-    return;
+  const bool lookup = !e->args.empty() && e->args[0]->type.base == BaseType::sampler;
+  if (e->kind == ExprKind::call && e->call != CallKind::constructor && (e->call != CallKind::builtin || lookup)) return;
   for (size_t i = e->kind == ExprKind::ternary ? 1 : 0; i < e->args.size(); ++i) coordinate_inputs(e->args[i], out);
 }
 
@@ -135,7 +134,8 @@ bool output_written(const TranslationUnit& v, const Varying& x) {
         written = true;
       if (e.kind == ExprKind::call) {
         const std::vector<bool> w = written_arguments(v, e);
-        for (size_t i = 0; i < w.size() && i < e.args.size(); ++i) written = written || (w[i] && is_output(e.args[i], x));
+        for (size_t i = 0; i < w.size() && i < e.args.size(); ++i)
+          written = written || (w[i] && is_output(e.args[i], x));
       }
       return !written;
     });
@@ -186,8 +186,8 @@ bool read_for_more(const TranslationUnit& f, const Varying& x) {
   return all > in_lookups;
 }
 
-// "'aPos' (positions) and 'aNormal' (normals"; the caller closes the quote and parenthesis
-// pattern of the message.
+// "'aPos' (positions) and 'aNormal' (normals)": every source, in source order, so the message
+// does not depend on which one a set of pointers happens to put first.
 std::string source_list(const std::vector<const Symbol*>& sources) {
   std::string s;
   for (size_t i = 0; i < sources.size(); ++i) {
@@ -212,16 +212,17 @@ std::string advice(const TranslationUnit& f, const Varying& x, bool written) {
   std::string s = "'" + x.fs_name + "' " +
                   (vec2 ? for_more : "is a " + type_name(x.type) + (more ? " that " + for_more : "")) + ": ";
   if (!written) s += "write it in the vertex shader's main(), and ";
-  if (more) return s + (written ? "keep it, and " : "") + "pass the cube's texture coordinates on in a vec2 of their own " + how;
-  return s + "pass the cube's texture coordinates on in a vec2 instead " + how;
+  if (!more) return s + "pass the cube's texture coordinates on in a vec2 instead " + how;
+  return s + (written ? "keep it, and " : "") + "pass the cube's texture coordinates on in a vec2 of their own " + how;
 }
 
 // For coordinates written from one input that its name calls texture coordinates but whose
 // location the cube feeds with something else (layout (location = 1) in vec2 aTexCoord), the
 // declaration is the mistake: moving it fixes every use, whatever the output is used for.
 std::string source_advice(const TranslationUnit& f, const Varying& x, const std::vector<const Symbol*>& sources) {
+  if (sources.size() != 1 || named_cube_attribute(sources.front()->name) != &kCubeAttributes[2])
+    return advice(f, x, true);
   const Symbol& s = *sources.front();
-  if (sources.size() != 1 || named_cube_attribute(s.name) != &kCubeAttributes[2]) return advice(f, x, true);
   return "'" + s.name + "' is at location " + std::to_string(s.qualifiers.location()) + ", where the cube feeds " +
          cube_attribute(s)->what + ": declare it at layout (location = 2)";
 }
