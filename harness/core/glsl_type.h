@@ -59,6 +59,13 @@ bool builtin_type(std::string_view word, Type& out);
 // The same for a name GL reflection gives ("vec3", "sampler2D"); a name that is not a
 // built-in type gives BaseType::error with the name kept (for messages).
 Type type_from_name(std::string_view name);
+// The GLSL spelling of a GL type enum as GL and glslang reflection report a uniform's type
+// (0x8B51 -> "vec3", 0x8B65 -> "mat2x3"), or "" for one that is not a GLSL type. The one
+// table: the renderer (GL's active uniforms) and the linter (glslang's) both read it.
+const char* gl_enum_type_name(unsigned gl_enum);
+// The type of such an enum; one not in the table gives BaseType::error named
+// "an unsupported type (GL 0x9051)", for messages.
+Type type_from_gl_enum(unsigned gl_enum);
 
 // Whether a value of `from` converts implicitly to `to` (int -> uint -> float -> double).
 bool converts_implicitly(BaseType from, BaseType to);

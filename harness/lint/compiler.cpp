@@ -135,36 +135,6 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
   return out;
 }
 
-std::string gl_type_name(int e) {
-  switch (e) {
-    case 0x1406: return "float";
-    case 0x8B50: return "vec2";
-    case 0x8B51: return "vec3";
-    case 0x8B52: return "vec4";
-    case 0x1404: return "int";
-    case 0x8B53: return "ivec2";
-    case 0x8B54: return "ivec3";
-    case 0x8B55: return "ivec4";
-    case 0x1405: return "uint";
-    case 0x8DC6: return "uvec2";
-    case 0x8DC7: return "uvec3";
-    case 0x8DC8: return "uvec4";
-    case 0x8B56: return "bool";
-    case 0x8B57: return "bvec2";
-    case 0x8B58: return "bvec3";
-    case 0x8B59: return "bvec4";
-    case 0x8B5A: return "mat2";
-    case 0x8B5B: return "mat3";
-    case 0x8B5C: return "mat4";
-    case 0x8B5D: return "sampler1D";
-    case 0x8B5E: return "sampler2D";
-    case 0x8B5F: return "sampler3D";
-    case 0x8B60: return "samplerCube";
-    case 0x8B62: return "sampler2DShadow";
-    default: return "";
-  }
-}
-
 namespace {
 
 // Link messages have no location: "ERROR: Linking fragment stage: Types must match:" then
@@ -286,8 +256,7 @@ LinkResult compile_and_link(const std::vector<StageUnit*>& stages, bool link) {
   for (const GlslangUniform& u : g.uniforms) {
     ReflectedUniform ru;
     ru.name = u.name;
-    ru.type = glsl::type_from_name(gl_type_name(u.gl_type));
-    if (ru.type.name.empty()) ru.type.name = "unknown";
+    ru.type = glsl::type_from_gl_enum(static_cast<unsigned>(u.gl_type));
     ru.array_size = u.size > 0 ? u.size : 1;
     r.uniforms.push_back(ru);
   }

@@ -31,9 +31,6 @@ struct LinkResult {
 // says so and nothing else is lost. Link errors are placed at the declaration they name.
 LinkResult compile_and_link(const std::vector<StageUnit*>& stages, bool link);
 
-// The GLSL type name of a GL type enum as reflection reports it ("vec3"; "" if unknown).
-std::string gl_type_name(int gl_enum);
-
 // Parses a glslang info log: "ERROR: name:line: 'tok' : msg" (glslang 12; the column is
 // that of the quoted token on the line) or "ERROR: name:line:col: ..." (15 and later).
 // Exposed for tests.

@@ -20,40 +20,6 @@
 namespace sc {
 namespace {
 
-const char* gl_type_name(GLenum t) {
-  switch (t) {
-    case GL_FLOAT: return "float";
-    case GL_FLOAT_VEC2: return "vec2";
-    case GL_FLOAT_VEC3: return "vec3";
-    case GL_FLOAT_VEC4: return "vec4";
-    case GL_INT: return "int";
-    case GL_INT_VEC2: return "ivec2";
-    case GL_INT_VEC3: return "ivec3";
-    case GL_INT_VEC4: return "ivec4";
-    case GL_UNSIGNED_INT: return "uint";
-    case GL_UNSIGNED_INT_VEC2: return "uvec2";
-    case GL_UNSIGNED_INT_VEC3: return "uvec3";
-    case GL_UNSIGNED_INT_VEC4: return "uvec4";
-    case GL_BOOL: return "bool";
-    case GL_BOOL_VEC2: return "bvec2";
-    case GL_BOOL_VEC3: return "bvec3";
-    case GL_BOOL_VEC4: return "bvec4";
-    case GL_FLOAT_MAT2: return "mat2";
-    case GL_FLOAT_MAT3: return "mat3";
-    case GL_FLOAT_MAT4: return "mat4";
-    case GL_FLOAT_MAT2x3: return "mat2x3";
-    case GL_FLOAT_MAT2x4: return "mat2x4";
-    case GL_FLOAT_MAT3x2: return "mat3x2";
-    case GL_FLOAT_MAT3x4: return "mat3x4";
-    case GL_FLOAT_MAT4x2: return "mat4x2";
-    case GL_FLOAT_MAT4x3: return "mat4x3";
-    case GL_SAMPLER_2D: return "sampler2D";
-    case GL_SAMPLER_CUBE: return "samplerCube";
-    case GL_SAMPLER_3D: return "sampler3D";
-    default: return "an unsupported type";
-  }
-}
-
 struct Program {
   GLuint id = 0;
   std::map<std::string, GLint> locations;
@@ -229,7 +195,7 @@ class GlRenderer final : public Renderer {
       GLint loc = gl_.GetUniformLocation(prog, n.c_str());
       if (loc < 0 || n.compare(0, 3, "gl_") == 0) continue;  // block members, built-ins
       p.locations[n] = loc;
-      out.uniforms.push_back(ActiveUniform{n, glsl::type_from_name(gl_type_name(type)), size});
+      out.uniforms.push_back(ActiveUniform{n, glsl::type_from_gl_enum(type), size});
     }
     GLint inputs = 0;
     gl_.GetProgramiv(prog, GL_ACTIVE_ATTRIBUTES, &inputs);

@@ -136,6 +136,26 @@ TEST(GlslType, FromName) {
   EXPECT_FALSE(case_settable(glsl::type_from_name("dvec3")));
 }
 
+// The one GL-enum table the renderer and the linter both read: every non-square matrix
+// among them (glslang and GL report mat2x3 as 0x8B65), samplers by their GLSL names.
+TEST(GlslType, FromGlEnum) {
+  EXPECT_EQ(glsl::type_name(glsl::type_from_gl_enum(0x8B51)), "vec3");
+  const std::pair<unsigned, const char*> matrices[] = {{0x8B65, "mat2x3"}, {0x8B66, "mat2x4"}, {0x8B67, "mat3x2"},
+                                                       {0x8B68, "mat3x4"}, {0x8B69, "mat4x2"}, {0x8B6A, "mat4x3"}};
+  for (const auto& [e, name] : matrices) {
+    glsl::Type t = glsl::type_from_gl_enum(e);
+    EXPECT_EQ(glsl::type_name(t), name);
+    EXPECT_TRUE(t.is_matrix()) << name;
+    EXPECT_TRUE(case_settable(t)) << name;
+  }
+  EXPECT_EQ(glsl::type_from_gl_enum(0x8B5E).base, glsl::BaseType::sampler);
+  EXPECT_EQ(glsl::type_from_gl_enum(0x8B60).name, "samplerCube");
+  EXPECT_EQ(glsl::type_from_gl_enum(0x8DCA).name, "isampler2D");
+  EXPECT_STREQ(glsl::gl_enum_type_name(0x9051), "");  // an image type: not in the table
+  EXPECT_EQ(glsl::type_from_gl_enum(0x9051).base, glsl::BaseType::error);
+  EXPECT_EQ(glsl::type_from_gl_enum(0x9051).name, "an unsupported type (GL 0x9051)");
+}
+
 // ---------------------------------------------------------------- every supported type
 
 TEST(UniformBinder, Scalars) {
