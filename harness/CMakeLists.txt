@@ -74,7 +74,9 @@ target_link_libraries(sc_lint PRIVATE sc_render)
 # Matching case values to a program's uniforms needs no GL: kept apart so the
 # linter (--cases) can check bindings without linking a renderer.
 add_library(sc_binding STATIC
-  render/uniform_binder.cpp)
+  render/uniform_binder.cpp
+  render/binding_plan.cpp
+  render/uniform_arrays.cpp)
 target_link_libraries(sc_binding PUBLIC sc_core sc_cases)
 
 add_library(sc_render STATIC
@@ -144,7 +146,6 @@ target_link_libraries(sc_pool PUBLIC sc_core sc_result)
 add_library(sc_run STATIC
   run/draw_case.cpp
   run/textures.cpp
-  run/uniform_arrays.cpp
   run/case_images.cpp
   run/case_runner.cpp
   run/golden_digests.cpp

@@ -4,24 +4,26 @@
 #include <climits>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
-#include <set>
 
 #include "core/rule_ids.h"
 #include "core/text_util.h"
+#include "render/binding_plan.h"
 
 namespace sc {
 namespace {
 
+// "1 number", "3 numbers": a count with its noun.
+std::string count_of(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string shape_of(const UniformValue& v) {
-  auto kind_word = [&]() -> std::string {
-    bool all_bool = std::all_of(v.kinds.begin(), v.kinds.end(),
-                                [](UniformValue::Scalar k) { return k == UniformValue::Scalar::boolean; });
-    return all_bool ? "bool" : "number";
-  };
-  if (v.outer == 0) return "a single " + kind_word();
-  if (v.inner == 0) return "a list of " + std::to_string(v.outer) + " " + kind_word() + "s";
-  return "a list of " + std::to_string(v.outer) + " lists of " + std::to_string(v.inner);
+  bool all_bool = std::all_of(v.kinds.begin(), v.kinds.end(),
+                              [](UniformValue::Scalar k) { return k == UniformValue::Scalar::boolean; });
+  const std::string kind = all_bool ? "bool" : "number";
+  if (v.outer == 0) return "a single " + kind;
+  if (v.inner == 0) return "a list of " + count_of(v.outer, kind);
+  return "a list of " + count_of(v.outer, "list") + " of " + std::to_string(v.inner);
 }
 
 // What a value of `type` looks like in YAML, for error messages.
@@ -32,7 +34,7 @@ std::string expected_shape(const glsl::Type& t, int count) {
   else if (t.rows == 1)
     one = t.base == glsl::BaseType::bool_ ? "true/false" : "a single number";
   else
-    one = "a list of " + std::to_string(t.rows) + (t.base == glsl::BaseType::bool_ ? " bools" : " numbers");
+    one = "a list of " + count_of(t.rows, t.base == glsl::BaseType::bool_ ? "bool" : "number");
   if (count <= 1) return one;
   return "a list of " + std::to_string(count) + " elements, each " + one;
 }
@@ -46,10 +48,12 @@ std::string kind_error(const UniformValue& v, const glsl::Type& t) {
         if (k == UniformValue::Scalar::boolean) return "true/false where " + glsl::type_name(t) + " needs numbers";
         break;
       case glsl::BaseType::int_:
+        if (k == UniformValue::Scalar::boolean) return "true/false is not an integer (" + glsl::type_name(t) + ")";
         if (k != UniformValue::Scalar::integer) return "'" + std::to_string(x) + "' is not an integer (" + glsl::type_name(t) + ")";
         if (x < INT_MIN || x > INT_MAX) return "value out of range for " + glsl::type_name(t);
         break;
       case glsl::BaseType::uint_:
+        if (k == UniformValue::Scalar::boolean) return "true/false is not an integer (" + glsl::type_name(t) + ")";
         if (k != UniformValue::Scalar::integer || x < 0)
           return "a " + glsl::type_name(t) + " needs whole numbers >= 0";
         if (x > UINT_MAX) return "value out of range for " + glsl::type_name(t);
@@ -75,14 +79,6 @@ bool shape_fits(const UniformValue& v, const glsl::Type& t, int count) {
   if (t.is_matrix()) return false;  // arrays of matrices: bind elements one by one
   if (t.rows == 1) return v.outer == count && v.inner == 0;
   return v.outer == count && v.inner == t.rows;
-}
-
-// GL names arrays "w[0]" with a size; split that into the base name.
-std::string array_base(const ActiveUniform& a) {
-  const std::string suffix = "[0]";
-  if (a.name.size() > suffix.size() && a.name.compare(a.name.size() - 3, 3, suffix) == 0)
-    return a.name.substr(0, a.name.size() - 3);
-  return a.name;
 }
 
 UniformSetting zeros(const std::string& name, const glsl::Type& t, int count) {
@@ -122,7 +118,9 @@ std::string value_fit_error(const UniformValue& value, const glsl::Type& type, i
   bool whole = array_size > 1 && shape_fits(value, type, array_size);
   if (!whole && !shape_fits(value, type, 1)) {
     std::string want = expected_shape(type, 1);
-    if (array_size > 1) want += " (or " + expected_shape(type, array_size) + " for the whole array)";
+    // shape_fits takes no whole array of matrices: offer only what it takes.
+    if (array_size > 1 && type.is_matrix()) want += " (one element: an array of matrices is set element by element)";
+    else if (array_size > 1) want += " (or " + expected_shape(type, array_size) + " for the whole array)";
     std::string hint;
     if (type.is_matrix() && value.inner == 0 && value.outer == type.components())
       hint = "; write a matrix as a list of its columns";
@@ -168,8 +166,118 @@ bool uniform_names_alike(const std::string& a, const std::string& b) {
 std::string likely_uniform(const std::string& name, const std::vector<std::string>& candidates) {
   for (const std::string& c : candidates)
     if (uniform_names_alike(name, c)) return c;
-  return closest_match(name, candidates);
+  std::string best = closest_match(name, candidates);
+  if (best.empty()) return best;
+  // Of the candidates as close as the first, one that is the name with letters added or left
+  // off at the end (modes ~ mode, a plural) before one with a letter changed (modes ~ model).
+  const size_t d = edit_distance(name, best);
+  for (const std::string& c : candidates) {
+    const std::string& shorter = c.size() < name.size() ? c : name;
+    const std::string& longer = c.size() < name.size() ? name : c;
+    if (edit_distance(name, c) == d && longer.compare(0, shorter.size(), shorter) == 0) return c;
+  }
+  return best;
 }
+
+namespace {
+
+void fill_builtin(const ActiveUniform& a, const BuiltinUniforms& builtins, UniformSetting& s) {
+  const std::array<double, 16>* m = a.name == "model" ? &builtins.model
+                                    : a.name == "view" ? &builtins.view
+                                    : a.name == "projection" ? &builtins.projection
+                                    : nullptr;
+  if (m) s.values.assign(m->begin(), m->end());
+  else s.values.assign(builtins.view_pos.begin(), builtins.view_pos.end());
+}
+
+// The settings (and sampler units) the plan gives: every settable active uniform gets one.
+void make_settings(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
+                   const BindingPlan& plan, const BuiltinUniforms& builtins, Binding& out) {
+  for (size_t u = 0; u < active.size(); ++u) {
+    const ActiveUniform& a = active[u];
+    const UniformBinding& ub = plan.uniforms[u];
+    if (a.type.base == glsl::BaseType::sampler) {
+      for (size_t i = 0; i < values.size(); ++i) {
+        const ValueBinding& vb = plan.values[i];
+        if (vb.kind != ValueBinding::Kind::sets || vb.uniform != static_cast<int>(u)) continue;
+        out.settings.push_back(UniformSetting{a.name, a.type, 1, {static_cast<double>(values[i].texture->unit)}});
+        out.samplers.push_back(SamplerBinding{values[i].texture->unit, i});
+      }
+      continue;
+    }
+    if (!case_settable(a.type)) continue;
+    UniformSetting setting = zeros(a.name, a.type, a.array_size);
+    const size_t per = static_cast<size_t>(a.type.components());
+    for (size_t i = 0; i < values.size(); ++i) {
+      const ValueBinding& vb = plan.values[i];
+      if (vb.kind != ValueBinding::Kind::sets || vb.uniform != static_cast<int>(u) || vb.alias) continue;
+      const size_t offset = vb.element < 0 ? 0 : static_cast<size_t>(vb.element) * per;
+      std::copy(values[i].values.begin(), values[i].values.end(), setting.values.begin() + offset);
+    }
+    if (ub.kind == UniformBinding::Kind::builtin) fill_builtin(a, builtins, setting);
+    if (ub.value >= 0) {
+      const std::vector<double>& v = values[static_cast<size_t>(ub.value)].values;
+      std::copy(v.begin(), v.end(), setting.values.begin());
+    }
+    out.settings.push_back(std::move(setting));
+  }
+}
+
+std::string did_you_mean_value(const std::string& hint) {
+  return hint.empty() ? "" : "; the case sets '" + hint + "': did you mean '" + hint + "'?";
+}
+
+// Run's words for what the plan finds: values that do not fit (errors), samplers without a
+// texture (errors), uniforms nothing binds and values that bind nothing (warnings).
+void add_diagnostics(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
+                     const BindingPlan& plan, const std::string& case_file, const std::string& program_label,
+                     const BindContext& context, Diagnostics& out) {
+  using VK = ValueBinding::Kind;
+  std::vector<std::string> unused_names, unused_textures;
+  for (size_t i = 0; i < values.size(); ++i) {
+    const UniformValue& v = values[i];
+    const ValueBinding& vb = plan.values[i];
+    if (vb.kind == VK::misfit || vb.kind == VK::out_of_range)
+      out.push_back(make_error(case_file, v.pos.line, v.pos.column, rule_id::kUniformType, v.key_path + ": " + vb.why));
+    if (vb.kind != VK::unused) continue;
+    unused_names.push_back(v.name);
+    if (v.texture) unused_textures.push_back(v.name);
+  }
+  for (size_t u = 0; u < active.size(); ++u) {
+    const UniformBinding& ub = plan.uniforms[u];
+    if (ub.kind != UniformBinding::Kind::no_texture) continue;
+    Diagnostic d = make_error(case_file, context.uniforms_pos.line, context.uniforms_pos.column, rule_id::kUniformType,
+                              "'" + ub.name + "' (" + glsl::type_name(active[u].type) + ") is sampled by " +
+                                  program_label +
+                                  " but the case gives it no texture (it would read whatever unit 0 holds): add `" +
+                                  ub.name + ": {texture: PATH}` or `{generate: ...}` to the uniforms" +
+                                  did_you_mean_value(likely_uniform(ub.name, unused_textures)));
+    d.subject = ub.name;
+    out.push_back(std::move(d));
+  }
+  for (size_t u = 0; u < active.size(); ++u) {
+    const UniformBinding& ub = plan.uniforms[u];
+    if (ub.kind != UniformBinding::Kind::unbound) continue;
+    Diagnostic d = make_warning(case_file, 0, 0, rule_id::kUnboundUniform,
+                                "'" + ub.name + "' (" + glsl::type_name(active[u].type) + ") is used by " +
+                                    program_label + " but the case does not bind it; it stays 0" +
+                                    did_you_mean_value(likely_uniform(ub.name, unused_names)));
+    d.subject = ub.name;
+    out.push_back(std::move(d));
+  }
+  const std::vector<std::string> names = uniform_hint_names(active);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (plan.values[i].kind != VK::unused) continue;
+    const UniformValue& v = values[i];
+    const std::string hint = likely_uniform(v.name, names);
+    out.push_back(make_warning(case_file, v.pos.line, v.pos.column, rule_id::kUnusedBinding,
+                               v.key_path + ": '" + v.name + "' is not an active uniform of " + program_label +
+                                   " (misspelt, or removed by the compiler because the result does not depend on it)" +
+                                   (hint.empty() ? "" : "; did you mean '" + hint + "'?")));
+  }
+}
+
+}  // namespace
 
 Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
                       const BuiltinUniforms& builtins, const std::string& case_file,
@@ -177,166 +285,9 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
                       const std::vector<std::pair<std::string, std::string>>& aliases,
                       const BindContext& context) {
   Binding out;
-  std::vector<bool> used(values.size(), false);
-  // An element past the size the shaders declare (pointLights[4] of pointLights[NR_POINT_LIGHTS]):
-  // an error whatever GL reports active.
-  for (size_t i = 0; i < values.size(); ++i) {
-    const UniformValue& v = values[i];
-    const size_t open = v.name.find('[');
-    if (open == std::string::npos) continue;
-    auto decl = context.arrays.find(v.name.substr(0, open));
-    const size_t close = v.name.find(']', open);
-    if (decl == context.arrays.end() || close == std::string::npos || decl->second.size <= 0) continue;
-    const std::string idx = v.name.substr(open + 1, close - open - 1);
-    if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (idx.size() < 10 && std::stol(idx) < decl->second.size) continue;
-    used[i] = true;
-    const std::string& base = decl->first;
-    const DeclaredArray& d = decl->second;
-    out.diagnostics.push_back(make_error(
-        case_file, v.pos.line, v.pos.column, rule_id::kUniformType,
-        v.key_path + ": index " + idx + " is out of range: the program declares '" + base + "[" + d.written + "]'" +
-            (d.written != std::to_string(d.size) ? " (" + d.written + " = " + std::to_string(d.size) + ")" : "") +
-            ", elements 0 to " + std::to_string(d.size - 1)));
-  }
-  std::vector<std::string> active_names;
-  struct Unbound {
-    std::string name, type;
-  };
-  std::vector<Unbound> unbound;
-
-  struct UnsetSampler {
-    std::string name, type;
-  };
-  std::vector<UnsetSampler> unset_samplers;
-  for (const ActiveUniform& a : active) {
-    std::string base = array_base(a);
-    active_names.push_back(a.array_size > 1 ? base : a.name);
-    if (a.type.base == glsl::BaseType::sampler) {
-      // A sampler takes a texture; its setting is the unit the case assigned.
-      bool given = false;
-      for (size_t i = 0; i < values.size(); ++i) {
-        const UniformValue& v = values[i];
-        if (v.name != a.name && v.name != base) continue;
-        used[i] = true;
-        given = true;
-        std::string why = value_fit_error(v, a.type, a.array_size);
-        if (!why.empty()) {
-          out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, rule_id::kUniformType,
-                                               v.key_path + ": " + why));
-          continue;
-        }
-        out.settings.push_back(UniformSetting{a.name, a.type, 1, {static_cast<double>(v.texture->unit)}});
-        out.samplers.push_back(SamplerBinding{v.texture->unit, i});
-      }
-      if (!given) unset_samplers.push_back({a.array_size > 1 ? base : a.name, glsl::type_name(a.type)});
-      continue;
-    }
-    UniformSetting setting = zeros(a.name, a.type, a.array_size);
-    bool bound = false, matched = false;
-    for (size_t i = 0; i < values.size(); ++i) {
-      const UniformValue& v = values[i];
-      int element = -1;  // -1: the whole uniform (or whole array)
-      if (v.name == a.name || v.name == base) {
-        element = -1;
-      } else if (a.array_size > 1 && v.name.compare(0, base.size() + 1, base + "[") == 0 && v.name.back() == ']') {
-        std::string idx = v.name.substr(base.size() + 1, v.name.size() - base.size() - 2);
-        if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) continue;
-        // An index too big for an int is out of range too (std::stoi would throw).
-        long long e = std::strtoll(idx.c_str(), nullptr, 10);  // saturates at LLONG_MAX
-        element = e > INT_MAX ? INT_MAX : static_cast<int>(e);
-        if (element >= a.array_size) {
-          used[i] = true;
-          out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, rule_id::kUniformType,
-                                               v.key_path + ": index " + idx + " is out of range: '" + base +
-                                                   "' has " + std::to_string(a.array_size) + " elements"));
-          continue;
-        }
-      } else {
-        continue;
-      }
-      used[i] = true;
-      matched = true;
-      std::string why = value_fit_error(v, a.type, element < 0 ? a.array_size : 1);
-      if (!why.empty()) {
-        out.diagnostics.push_back(make_error(case_file, v.pos.line, v.pos.column, rule_id::kUniformType,
-                                             v.key_path + ": " + why));
-        continue;
-      }
-      size_t per = static_cast<size_t>(a.type.components());
-      size_t offset = element < 0 ? 0 : element * per;
-      std::copy(v.values.begin(), v.values.end(), setting.values.begin() + offset);
-      bound = true;
-    }
-    if (!bound) {
-      const std::array<double, 16>* m = nullptr;
-      if (a.name == "model") m = &builtins.model;
-      if (a.name == "view") m = &builtins.view;
-      if (a.name == "projection") m = &builtins.projection;
-      if (m && glsl::type_name(a.type) == "mat4" && a.array_size == 1) {
-        setting.values.assign(m->begin(), m->end());
-        bound = true;
-      } else if (a.name == "viewPos" && glsl::type_name(a.type) == "vec3" && a.array_size == 1) {
-        setting.values.assign(builtins.view_pos.begin(), builtins.view_pos.end());
-        bound = true;
-      }
-    }
-    if (!bound && !matched) {
-      // The same thing under the handout's other name (aliases: {lightPos: light.position}).
-      for (const auto& [x, y] : aliases) {
-        const std::string* other = a.name == x ? &y : a.name == y ? &x : nullptr;
-        if (!other) continue;
-        for (size_t i = 0; i < values.size() && !bound; ++i) {
-          if (values[i].name != *other || !value_fit_error(values[i], a.type, a.array_size).empty()) continue;
-          used[i] = true;
-          std::copy(values[i].values.begin(), values[i].values.end(), setting.values.begin());
-          bound = true;
-        }
-      }
-    }
-    if (!bound && !matched && case_settable(a.type))
-      unbound.push_back({a.array_size > 1 ? base : a.name, glsl::type_name(a.type)});
-    if (case_settable(a.type)) out.settings.push_back(std::move(setting));
-  }
-
-  // What the case sets that nothing read: the likely meaning of an unbound uniform.
-  std::vector<std::string> unused_names;
-  for (size_t i = 0; i < values.size(); ++i)
-    if (!used[i]) unused_names.push_back(values[i].name);
-  for (const UnsetSampler& u : unset_samplers) {
-    std::vector<std::string> textures;
-    for (size_t i = 0; i < values.size(); ++i)
-      if (!used[i] && values[i].texture) textures.push_back(values[i].name);
-    std::string hint = likely_uniform(u.name, textures);
-    Diagnostic d = make_error(case_file, context.uniforms_pos.line, context.uniforms_pos.column,
-                              rule_id::kUniformType,
-                              "'" + u.name + "' (" + u.type + ") is sampled by " + program_label +
-                                  " but the case gives it no texture (it would read whatever unit 0 holds): add `" +
-                                  u.name + ": {texture: PATH}` or `{generate: ...}` to the uniforms" +
-                                  (hint.empty() ? "" : "; the case sets '" + hint + "': did you mean '" + hint + "'?"));
-    d.subject = u.name;
-    out.diagnostics.push_back(std::move(d));
-  }
-  for (const Unbound& u : unbound) {
-    std::string hint = likely_uniform(u.name, unused_names);
-    Diagnostic d = make_warning(case_file, 0, 0, rule_id::kUnboundUniform,
-                                "'" + u.name + "' (" + u.type + ") is used by " + program_label +
-                                    " but the case does not bind it; it stays 0" +
-                                    (hint.empty() ? "" : "; the case sets '" + hint + "': did you mean '" + hint + "'?"));
-    d.subject = u.name;
-    out.diagnostics.push_back(std::move(d));
-  }
-
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (used[i]) continue;
-    const UniformValue& v = values[i];
-    std::string hint = likely_uniform(v.name, active_names);
-    out.diagnostics.push_back(make_warning(
-        case_file, v.pos.line, v.pos.column, rule_id::kUnusedBinding,
-        v.key_path + ": '" + v.name + "' is not an active uniform of " + program_label +
-            " (misspelt, or removed by the compiler because the result does not depend on it)" +
-            (hint.empty() ? "" : "; did you mean '" + hint + "'?")));
-  }
+  const BindingPlan plan = plan_bindings(active, values, aliases, context.arrays);
+  make_settings(active, values, plan, builtins, out);
+  add_diagnostics(active, values, plan, case_file, program_label, context, out.diagnostics);
   return out;
 }
 

@@ -59,6 +59,8 @@ struct BindContext {
 // uniform named like one side that nothing binds takes the other side's value.
 // An active uniform nothing binds gets a "did you mean" naming the case's unused
 // value it most likely is (lightPos for light.position, by uniform_names_alike).
+// What each value binds is plan_bindings' decision (render/binding_plan.h), which
+// lint's case-* rules read too.
 Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vector<UniformValue>& values,
                       const BuiltinUniforms& builtins, const std::string& case_file,
                       const std::string& program_label,
@@ -72,12 +74,13 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
 bool uniform_names_alike(const std::string& a, const std::string& b);
 
 // The candidate `name` most likely means: one alike (above), else the closest by
-// edit distance (closest_match); "" when none is close.
+// edit distance (closest_match; of equally close ones, the name with letters added or
+// left off at the end: mode for modes, not model); "" when none is close.
 std::string likely_uniform(const std::string& name, const std::vector<std::string>& candidates);
 
 // Checks one YAML value against one GLSL type; returns "" when it fits, else why
 // not ("a list of 4 numbers, but vec3 needs 3"). `array_size` > 1 allows a
-// whole-array value.
+// whole-array value (not of matrices: those are set element by element).
 std::string value_fit_error(const UniformValue& value, const glsl::Type& type, int array_size);
 
 // Whether a case file can give a value to a uniform of this type: bool, int, uint

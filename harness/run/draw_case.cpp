@@ -13,7 +13,7 @@
 #include "render/scene.h"
 #include "render/uniform_binder.h"
 #include "run/textures.h"
-#include "run/uniform_arrays.h"
+#include "render/uniform_arrays.h"
 
 namespace fs = std::filesystem;
 

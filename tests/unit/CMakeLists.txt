@@ -17,6 +17,8 @@ target_link_libraries(unit_find_case_files_test PRIVATE sc_cases sc_core GTest::
 
 sc_unit_test(unit_uniform_binder_test uniform_binder_test.cpp)
 target_link_libraries(unit_uniform_binder_test PRIVATE sc_binding sc_cases sc_core GTest::gtest_main)
+sc_unit_test(unit_binding_plan_test binding_plan_test.cpp)
+target_link_libraries(unit_binding_plan_test PRIVATE sc_binding sc_cases sc_core GTest::gtest_main)
 
 sc_unit_test(unit_compare_test compare_test.cpp render_compare_test.cpp)
 target_link_libraries(unit_compare_test PRIVATE sc_image sc_render sc_binding sc_cases sc_core GTest::gtest_main)

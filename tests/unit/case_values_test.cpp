@@ -1,6 +1,6 @@
 // Textures, camera values, angles and texture units in case files (cases/case_values.h),
 // the generators and the content keys of run/textures.h, and declared uniform array
-// sizes (run/uniform_arrays.h): every error with its position and full message.
+// sizes (render/uniform_arrays.h): every error with its position and full message.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "cases/case_loader.h"
 #include "run/textures.h"
-#include "run/uniform_arrays.h"
+#include "render/uniform_arrays.h"
 #include "test_util.h"
 
 namespace fs = std::filesystem;

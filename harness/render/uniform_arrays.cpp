@@ -1,4 +1,4 @@
-#include "run/uniform_arrays.h"
+#include "render/uniform_arrays.h"
 
 #include <cstdlib>
 #include <map>
