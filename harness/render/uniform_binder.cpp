@@ -137,11 +137,20 @@ std::string canonical_uniform(const std::string& name) {
   static const std::pair<const char*, const char*> kWords[] = {
       {"pos", "position"}, {"dir", "direction"}, {"col", "color"},   {"colour", "color"}, {"norm", "normal"},
       {"amb", "ambient"},  {"diff", "diffuse"},  {"spec", "specular"}, {"mat", "material"}, {"shine", "shininess"}};
-  // Split into words at '.', '_', '[', ']' and lower-to-upper changes (lightPos -> light, pos).
+  // Split into words at '.', '_', '[', ']' and lower-to-upper changes (lightPos -> light, pos);
+  // indices say which element, not what it is: mode[0] ~ mode, lights.position ~ lights[0].position.
   std::vector<std::string> words;
   std::string w;
   for (size_t i = 0; i < name.size(); ++i) {
     char c = name[i];
+    if (c == '[') {
+      const size_t close = name.find(']', i);
+      if (close != std::string::npos && close > i + 1 &&
+          name.find_first_not_of("0123456789", i + 1) == close) {
+        i = close;
+        c = ']';
+      }
+    }
     bool sep = !std::isalnum(static_cast<unsigned char>(c));
     bool camel = std::isupper(static_cast<unsigned char>(c)) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]));
     if ((sep || camel) && !w.empty()) words.push_back(w), w.clear();

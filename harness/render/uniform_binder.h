@@ -68,9 +68,10 @@ Binding bind_uniforms(const std::vector<ActiveUniform>& active, const std::vecto
                       const BindContext& context = {});
 
 // True when two uniform names say the same thing in different spellings: equal
-// once lower-cased, stripped of '.', '_' and digits-free separators, with the
-// usual abbreviations spelt out (pos/position, dir/direction, col/colour/color,
-// norm/normal, amb/ambient, diff/diffuse, spec/specular): lightPos ~ light.position.
+// once lower-cased, stripped of '.', '_' and digits-free separators and of array
+// indices ([0]), with the usual abbreviations spelt out (pos/position, dir/direction,
+// col/colour/color, norm/normal, amb/ambient, diff/diffuse, spec/specular):
+// lightPos ~ light.position, mode[0] ~ mode.
 bool uniform_names_alike(const std::string& a, const std::string& b);
 
 // The candidate `name` most likely means: one alike (above), else the closest by

@@ -125,6 +125,10 @@ TEST(BindingPlan, LikelyUniformPrefersAPluralToAChangedLetter) {
   EXPECT_EQ(likely_uniform("modes", {"model", "view", "mode"}), "mode");
   EXPECT_EQ(likely_uniform("lightPos", {"light.position", "lightColor"}), "light.position");
   EXPECT_EQ(likely_uniform("weight", {"weights", "height"}), "weights");
+  // An index says which element, not what it is.
+  EXPECT_EQ(likely_uniform("mode[0]", {"model", "mode"}), "mode");
+  EXPECT_EQ(likely_uniform("lights.position", {"light.color", "lights[0].position"}), "lights[0].position");
+  EXPECT_FALSE(uniform_names_alike("material2.shininess", "material.shininess"));
 }
 
 }  // namespace
