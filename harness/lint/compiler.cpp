@@ -258,6 +258,7 @@ LinkResult compile_and_link(const std::vector<StageUnit*>& stages, bool link) {
     ru.name = u.name;
     ru.type = glsl::type_from_gl_enum(static_cast<unsigned>(u.gl_type));
     ru.array_size = u.size > 0 ? u.size : 1;
+    ru.block = u.block;
     r.uniforms.push_back(ru);
   }
   return r;

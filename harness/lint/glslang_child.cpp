@@ -155,6 +155,8 @@ void compile_records(const std::vector<const StageUnit*>& stages, bool link, Wri
         w.text(u.name);
         w.number(u.glDefineType);
         w.number(u.size);
+        // Members of uniform blocks come from a buffer, not from glUniform: name the block.
+        w.text(u.index >= 0 && u.index < program.getNumUniformBlocks() ? program.getUniformBlock(u.index).name : "");
       }
     }
   }
@@ -172,14 +174,14 @@ void parse_records(const std::string& data, GlslangOutcome& out) {
   long kind;
   while (r.number(kind)) {
     long a = 0, b = 0;
-    std::string t;
+    std::string t, block;
     if (kind == kStage && stage < out.stages.size() && r.number(a) && r.number(b) && r.text(t)) {
       out.stages[stage++] = GlslangStageOutcome{true, a != 0, b != 0, t};
     } else if (kind == kLink && r.number(a) && r.text(t)) {
       out.linked = a != 0;
       out.link_log = t;
-    } else if (kind == kUniform && r.text(t) && r.number(a) && r.number(b)) {
-      out.uniforms.push_back(GlslangUniform{t, static_cast<int>(a), static_cast<int>(b)});
+    } else if (kind == kUniform && r.text(t) && r.number(a) && r.number(b) && r.text(block)) {
+      out.uniforms.push_back(GlslangUniform{t, static_cast<int>(a), static_cast<int>(b), block});
     } else {
       return;  // cut short by a crash: what came before counts
     }

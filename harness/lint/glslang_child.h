@@ -24,6 +24,7 @@ struct GlslangUniform {
   std::string name;
   int gl_type = 0;  // the GL type enum reflection reports
   int size = 1;
+  std::string block;  // the uniform block it is a member of ("Lights"); "" for the default block
 };
 
 struct GlslangOutcome {

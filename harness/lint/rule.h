@@ -63,6 +63,7 @@ struct ReflectedUniform {
   std::string name;   // "material.ambient", "weights[0]"
   glsl::Type type;
   int array_size = 1;
+  std::string block;  // a uniform block's member: the block ("Lights"); "" in the default block
 };
 
 // What the binding rules check: one object of one case against the pair it draws with.
