@@ -20,6 +20,7 @@ add_library(sc_lint STATIC
   compiler.cpp
   glslang_child.cpp
   rule.cpp
+  binding_context.cpp
   ast_util.cpp
   value_flow.cpp
   interface.cpp
@@ -47,6 +48,7 @@ add_library(sc_lint STATIC
   rules/case_uniform_undeclared.cpp
   rules/case_uniform_unbound.cpp
   rules/case_value_type.cpp
+  rules/binding_util.cpp
   rules/spotlight_cutoff_angle.cpp
   rules/texture_coordinates.cpp)
 # Headers are included as "lint/..."; harness/ is on sc_core's public include path.

@@ -11,6 +11,7 @@
 #include "cases/case_loader.h"
 #include "core/file_walk.h"
 #include "core/rule_ids.h"
+#include "lint/binding_context.h"
 #include "lint/compiler.h"
 #include "lint/config.h"
 #include "lint/finding_list.h"
@@ -534,7 +535,8 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
   struct Job {
     std::string case_file;
     std::pair<std::string, std::string> key;
-    const std::vector<UniformValue>* values;
+    const ObjectSpec* object;
+    bool main;  // the case's top-level draw (objects[0])
   };
   std::vector<CaseLoad> loads;
   loads.reserve(files.size());
@@ -551,13 +553,14 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
       continue;
     }
     for (const ObjectSpec& obj : load.spec->objects) {
+      const bool main = &obj == &load.spec->objects.front();
       auto key = std::make_pair(obj.shaders.vertex, obj.shaders.fragment);
       if (!pairs.count(key)) {
         // Drawn on the lab's cube: the rules that judge a shader against it run too.
         pairs[key] = impl_->pair(key.first, key.second, true);
         order.push_back(key);
       }
-      jobs.push_back(Job{f, key, &obj.uniforms});
+      jobs.push_back(Job{f, key, &obj, main});
     }
   }
   for (const auto& key : order) r.merge(Report(pairs[key]->report));
@@ -566,13 +569,7 @@ LintResult Linter::lint_cases(const std::vector<std::string>& case_paths) {
     StageUnit* vs = a.find(Stage::vertex);
     StageUnit* fs = a.find(Stage::fragment);
     if (!vs || !fs || !a.link.linked) continue;  // the pair's own errors are reported already
-    BindingContext ctx;
-    ctx.vertex = vs;
-    ctx.fragment = fs;
-    ctx.uniforms = a.link.uniforms;
-    ctx.case_file = job.case_file;
-    ctx.values = job.values;
-    ctx.builtin_names = {"model", "view", "projection", "viewPos"};
+    BindingContext ctx = binding_context(*vs, *fs, a.link.uniforms, job.case_file, *job.object, job.main);
     FindingList findings;
     for (const auto& rule : impl_->rules) {
       Findings out(*rule, findings);

@@ -17,6 +17,7 @@
 #include "lint/source.h"
 #include "lint/stage.h"
 #include "core/glsl_type.h"
+#include "render/binding_plan.h"
 
 namespace sc::lint {
 
@@ -67,13 +68,17 @@ struct ReflectedUniform {
 };
 
 // What the binding rules check: one object of one case against the pair it draws with.
+// `plan` is what run makes of the object's values (render/binding_plan.h): the rules report
+// from it rather than matching names themselves, so lint and run agree on every value.
 struct BindingContext {
   const StageUnit* vertex = nullptr;
   const StageUnit* fragment = nullptr;
-  std::vector<ReflectedUniform> uniforms;  // active uniforms of the linked pair
+  std::vector<ActiveUniform> uniforms;          // the pair's active uniforms a case can bind (GL's view)
+  std::vector<ReflectedUniform> block_members;  // active members of uniform blocks: filled from buffers
   std::string case_file;
+  std::string drawn_by;                         // "case c.yaml", "object 'lamp' of case c.yaml"
   const std::vector<UniformValue>* values = nullptr;
-  std::vector<std::string> builtin_names;  // uniforms shadercheck sets itself (model, view, ...)
+  BindingPlan plan;                             // one outcome per value and per active uniform
 };
 
 // One finding of a rule: the diagnostic, the symbol it is about (with the rule and the

@@ -1,16 +1,37 @@
 // case-uniform-unbound: the shaders use a uniform that the case never sets (and that
 // shadercheck does not set itself), so it renders with zero: a black light colour or
-// a zero shininess that pow() turns into a flat highlight.
-#include <algorithm>
-
+// a zero shininess that pow() turns into a flat highlight. An array counts element by
+// element, as arrays of structs do: the elements no value reaches render as zero too.
+// What binds is run's decision (render/binding_plan.h).
 #include "core/rule_ids.h"
-#include "lint/ast_util.h"
 #include "lint/rules/binding_util.h"
 #include "lint/rules/rules.h"
-#include "render/uniform_binder.h"
 
 namespace sc::lint {
 namespace {
+
+// "0", "0 and 2", "0, 2 and 3".
+std::string element_list(const std::vector<int>& elements) {
+  std::string out;
+  for (size_t i = 0; i < elements.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == elements.size() ? " and " : ", ") + std::to_string(elements[i]);
+  return out;
+}
+
+// The case file comes last, so the rest of the message reads the same wherever it is.
+std::string unbound_message(const BindingContext& ctx, const ActiveUniform& a, const UniformBinding& b) {
+  const std::string by = " by " + ctx.drawn_by;
+  if (!b.unset_elements.empty()) {
+    const bool one = b.unset_elements.size() == 1;
+    return "uniform '" + b.name + "' is used but its element" + (one ? " " : "s ") + element_list(b.unset_elements) +
+           (one ? " is never bound (it renders as zero)" : " are never bound (they render as zero)") + by;
+  }
+  const std::string builtin = builtin_uniform_type(a.name);
+  if (builtin.empty()) return "uniform '" + b.name + "' is used but never bound (it renders as zero)" + by;
+  return "uniform '" + b.name + "' is used but never bound (it renders as zero: shadercheck sets '" + a.name +
+         "' only when it is a " + builtin + ", not a " + glsl::type_name(a.type) + (a.array_size > 1 ? " array" : "") +
+         ")" + by;
+}
 
 class CaseUniformUnbound : public Rule {
  public:
@@ -18,29 +39,22 @@ class CaseUniformUnbound : public Rule {
   Severity default_severity() const override { return Severity::warning; }
   const char* doc() const override { return "--cases: a uniform the shaders use but the case never binds (it stays zero)"; }
   const char* help() const override {
-    return "The program uses this uniform and neither the case nor shadercheck (model, view, projection, "
-           "viewPos) sets it, so it is zero when the case renders. Add it to the case's uniforms.";
+    return "The program uses this uniform (or these elements of an array) and neither the case nor shadercheck "
+           "(model, view and projection as mat4, viewPos as vec3) sets it, so it is zero when the case renders. "
+           "Add it to the uniforms of the case or of the object named.";
   }
   void check_bindings(const BindingContext& ctx, Findings& out) const override {
-    for (const ReflectedUniform& u : ctx.uniforms) {
-      if (!case_settable(u.type)) continue;  // samplers default to unit 0
-      std::string base = u.name.size() > 3 && u.name.compare(u.name.size() - 3, 3, "[0]") == 0
-                             ? u.name.substr(0, u.name.size() - 3)
-                             : u.name;
-      bool bound = std::any_of(ctx.values->begin(), ctx.values->end(), [&](const UniformValue& v) {
-        return v.name == u.name || v.name == base;
-      });
-      if (bound) continue;
-      if (std::find(ctx.builtin_names.begin(), ctx.builtin_names.end(), base) != ctx.builtin_names.end()) continue;
-      std::string top = top_level_name(u.name);
+    for (size_t u = 0; u < ctx.uniforms.size(); ++u) {
+      const UniformBinding& b = ctx.plan.uniforms[u];
+      const bool partly = b.kind == UniformBinding::Kind::set && !b.unset_elements.empty();
+      if (b.kind != UniformBinding::Kind::unbound && !partly) continue;
+      const ActiveUniform& a = ctx.uniforms[u];
+      const std::string msg = unbound_message(ctx, a, b);
+      // One finding per draw that leaves it out: two cases missing it are two findings.
+      const std::string symbol = ctx.drawn_by + ": " + b.name;
       const StageUnit* where = nullptr;
-      const Symbol* decl = nullptr;
-      for (const StageUnit* s : {ctx.fragment, ctx.vertex})
-        if (!decl && s && s->ast())
-          if ((decl = find_global(*s->ast(), top, {Storage::uniform}))) where = s;
-      std::string msg = "uniform '" + u.name + "' is used but case " + ctx.case_file + " never binds it (it renders as zero)";
-      if (where) out.add(*where, decl->loc, msg, u.name);
-      else out.add_in_file(ctx.case_file, 0, 0, msg, u.name);
+      if (const Symbol* decl = uniform_declaration(ctx, a.name, where)) out.add(*where, decl->loc, msg, symbol);
+      else out.add_in_file(ctx.case_file, 0, 0, msg, symbol);
     }
   }
 };

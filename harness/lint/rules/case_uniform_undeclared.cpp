@@ -1,14 +1,25 @@
 // case-uniform-undeclared: a case binds a uniform the program does not have (or has
-// dropped because nothing uses it). The value goes nowhere, and the uniform the author
-// meant (often a near spelling) stays zero.
+// dropped because nothing uses it), or an array element past its size. The value goes
+// nowhere, and the uniform the author meant (often a near spelling) stays zero. What binds
+// is run's decision (render/binding_plan.h); this rule says why a value binds nothing.
 #include "core/rule_ids.h"
-#include "core/text_util.h"
-#include "lint/ast_util.h"
 #include "lint/rules/binding_util.h"
 #include "lint/rules/rules.h"
+#include "render/uniform_binder.h"
 
 namespace sc::lint {
 namespace {
+
+std::string unused_message(const BindingContext& ctx, const std::string& name) {
+  const DeclaredName d = find_declared(ctx, name);
+  if (d.kind == DeclaredName::Kind::block_member)
+    return "'" + name + "' is a member of uniform block '" + d.block +
+           "', which is filled from a buffer, not from the case: binding it does nothing";
+  if (d.kind == DeclaredName::Kind::uniform)
+    return "'" + name + "' is declared by the shaders but not used, so binding it does nothing";
+  const std::string hint = likely_uniform(name, uniform_hint_names(ctx.uniforms));
+  return "'" + name + "' is not a uniform of the shader pair" + (hint.empty() ? "" : "; did you mean '" + hint + "'?");
+}
 
 class CaseUniformUndeclared : public Rule {
  public:
@@ -16,26 +27,18 @@ class CaseUniformUndeclared : public Rule {
   Severity default_severity() const override { return Severity::warning; }
   const char* doc() const override { return "--cases: a case binds a uniform that the shader pair does not declare or use"; }
   const char* help() const override {
-    return "The case sets a uniform the linked program does not have as an active uniform, so the value is "
-           "ignored. Check the spelling against the shader, or remove the value.";
+    return "The case sets a uniform the linked program does not have as an active uniform (or an array element "
+           "past the declared size), so the value is ignored. Check the spelling against the shader, or remove "
+           "the value.";
   }
   void check_bindings(const BindingContext& ctx, Findings& out) const override {
-    std::vector<std::string> names;
-    for (const auto& u : ctx.uniforms) names.push_back(u.name.substr(0, u.name.rfind("[0]") == u.name.size() - 3 ? u.name.size() - 3 : std::string::npos));
-    for (const UniformValue& v : *ctx.values) {
-      if (bound_uniform(ctx, v.name)) continue;
-      std::string top = top_level_name(v.name);
-      bool declared = false;
-      for (const StageUnit* u : {ctx.vertex, ctx.fragment})
-        if (u && u->ast() && find_global(*u->ast(), top, {Storage::uniform})) declared = true;
+    for (size_t i = 0; i < ctx.values->size(); ++i) {
+      const ValueBinding& b = ctx.plan.values[i];
+      const UniformValue& v = (*ctx.values)[i];
       std::string msg;
-      if (declared) {
-        msg = "'" + v.name + "' is declared by the shaders but not used, so binding it does nothing";
-      } else {
-        msg = "'" + v.name + "' is not a uniform of the shader pair";
-        std::string hint = closest_match(v.name, names);
-        if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
-      }
+      if (b.kind == ValueBinding::Kind::out_of_range) msg = "'" + v.name + "': " + b.why;
+      else if (b.kind == ValueBinding::Kind::unused) msg = unused_message(ctx, v.name);
+      else continue;
       out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, msg, v.name);
     }
   }

@@ -1,10 +1,10 @@
 // case-value-type: a case's YAML value does not fit the GLSL type of the uniform it
-// binds (three numbers for a vec4, a scalar for a mat4). The renderer would reject the
-// case at run time; the linter says so before anything is drawn.
+// binds (three numbers for a vec4, a scalar for a mat4, a number for a sampler). The
+// renderer would reject the case at run time; the linter says so before anything is drawn,
+// from run's own plan of the values (render/binding_plan.h) and in run's words.
 #include "core/rule_ids.h"
 #include "lint/rules/binding_util.h"
 #include "lint/rules/rules.h"
-#include "render/uniform_binder.h"
 
 namespace sc::lint {
 namespace {
@@ -16,16 +16,15 @@ class CaseValueType : public Rule {
   const char* doc() const override { return "--cases: a case's YAML value does not fit the GLSL type of its uniform"; }
   const char* help() const override {
     return "The value's shape (a number, a list of N numbers, a list of columns) must match the uniform's GLSL "
-           "type: 3 numbers for a vec3, 4 columns of 4 for a mat4, true/false for a bool.";
+           "type: 3 numbers for a vec3, 4 columns of 4 for a mat4, true/false for a bool, a texture "
+           "({texture: PATH} or {generate: ...}) for a sampler2D.";
   }
   void check_bindings(const BindingContext& ctx, Findings& out) const override {
-    for (const UniformValue& v : *ctx.values) {
-      const ReflectedUniform* u = bound_uniform(ctx, v.name);
-      if (!u || !case_settable(u->type)) continue;
-      // A value bound to "weights[0]" by its element name takes one element.
-      int size = u->name == v.name ? 1 : u->array_size;
-      std::string why = value_fit_error(v, u->type, size);
-      if (!why.empty()) out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, "'" + v.name + "': " + why, v.name);
+    for (size_t i = 0; i < ctx.values->size(); ++i) {
+      const ValueBinding& b = ctx.plan.values[i];
+      if (b.kind != ValueBinding::Kind::misfit) continue;
+      const UniformValue& v = (*ctx.values)[i];
+      out.add_in_file(ctx.case_file, v.pos.line, v.pos.column, "'" + v.name + "': " + b.why, v.name);
     }
   }
 };

@@ -3,11 +3,11 @@ in vec3 FragPos;
 in vec3 Normal;
 out vec4 FragColor;
 struct Material { vec3 diffuse; float shininess; };
-uniform Material material; // EXPECT: warning@:18 case-uniform-unbound "uniform 'material.shininess' is used but case"
+uniform Material material; // EXPECT: warning@:18 case-uniform-unbound "uniform 'material.shininess' is used but never bound (it renders as zero) by case "
 uniform vec3 lightPos;
-uniform vec3 lightColor; // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but case"
-uniform float strengths[3]; // EXPECT: warning@:15 case-uniform-unbound "uniform 'strengths[0]' is used but case"
-uniform int mode; // EXPECT: warning@:13 case-uniform-unbound "uniform 'mode' is used but case"
+uniform vec3 lightColor; // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but never bound (it renders as zero) by case "
+uniform float strengths[3]; // EXPECT: warning@:15 case-uniform-unbound "uniform 'strengths' is used but never bound (it renders as zero) by case "
+uniform int mode; // EXPECT: warning@:13 case-uniform-unbound "uniform 'mode' is used but never bound (it renders as zero) by case "
 uniform sampler2D tex;
 uniform vec3 viewPos;
 void main()

@@ -8,12 +8,12 @@ struct Light { vec3 position; vec3 color; Attenuation atten; };
 struct Spot { vec3 position; vec3 direction; float cutOff; };
 struct Material { sampler2D diffuse; vec3 specular; float shininess; vec3 emission; };
 struct Kernel { float w[3]; vec2 step; };
-uniform Light light;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'light.atten.linear' is used but case"
-uniform Light lights[2];  // EXPECT: warning@:15 case-uniform-unbound "uniform 'lights[1].color' is used but case"
-uniform Light pointLights[2];  // EXPECT: warning@:15 case-uniform-unbound "uniform 'pointLights[0].position' is used but case", warning@:15 case-uniform-unbound "uniform 'pointLights[1].position' is used but case", warning@:15 case-uniform-unbound "uniform 'pointLights[0].color' is used but case", warning@:15 case-uniform-unbound "uniform 'pointLights[1].color' is used but case"
-uniform Spot spot;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'spot.cutOff' is used but case"
-uniform Material material;          // emission is a member nothing reads; diffuse is a sampler -- EXPECT: warning@:18 case-uniform-unbound "uniform 'material.specular' is used but case"
-uniform Kernel kernel;  // EXPECT: warning@:16 case-uniform-unbound "uniform 'kernel.w[0]' is used but case"
+uniform Light light;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'light.atten.linear' is used but never bound (it renders as zero) by case "
+uniform Light lights[2];  // EXPECT: warning@:15 case-uniform-unbound "uniform 'lights[1].color' is used but never bound (it renders as zero) by case "
+uniform Light pointLights[2];  // EXPECT: warning@:15 case-uniform-unbound "uniform 'pointLights[0].position' is used but never bound (it renders as zero) by case ", warning@:15 case-uniform-unbound "uniform 'pointLights[1].position' is used but never bound (it renders as zero) by case ", warning@:15 case-uniform-unbound "uniform 'pointLights[0].color' is used but never bound (it renders as zero) by case ", warning@:15 case-uniform-unbound "uniform 'pointLights[1].color' is used but never bound (it renders as zero) by case "
+uniform Spot spot;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'spot.cutOff' is used but never bound (it renders as zero) by case "
+uniform Material material;          // emission is a member nothing reads; diffuse is a sampler -- EXPECT: warning@:18 case-uniform-unbound "uniform 'material.specular' is used but never bound (it renders as zero) by case "
+uniform Kernel kernel;  // EXPECT: warning@:16 case-uniform-unbound "uniform 'kernel.w' is used but never bound (it renders as zero) by case "
 void main()
 {
     vec3 c = light.position + light.color * (light.atten.constant + light.atten.linear);

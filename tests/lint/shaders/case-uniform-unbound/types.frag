@@ -3,19 +3,19 @@
 in vec2 TexCoords;
 in vec3 Shade;
 out vec4 FragColor;
-uniform vec3 tint;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'tint' is used but case"
+uniform vec3 tint;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'tint' is used but never bound (it renders as zero) by case "
 uniform ivec2 cells;
-uniform uint seed;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'seed' is used but case"
-uniform uvec3 ids;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'ids' is used but case"
-uniform bool useMap;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'useMap' is used but case"
-uniform bvec2 mask;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'mask' is used but case"
-uniform vec2 scale;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'scale' is used but case"
-uniform vec4 color4;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'color4' is used but case"
-uniform mat2 rot;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'rot' is used but case"
-uniform int modes[2];  // EXPECT: warning@:13 case-uniform-unbound "uniform 'modes[0]' is used but case"
-uniform vec3 offsets[2];  // EXPECT: warning@:14 case-uniform-unbound "uniform 'offsets[0]' is used but case"
-uniform float ambient;              // read only through a function main calls -- EXPECT: warning@:15 case-uniform-unbound "uniform 'ambient' is used but case"
-uniform vec3 lightColor;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but case"
+uniform uint seed;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'seed' is used but never bound (it renders as zero) by case "
+uniform uvec3 ids;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'ids' is used but never bound (it renders as zero) by case "
+uniform bool useMap;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'useMap' is used but never bound (it renders as zero) by case "
+uniform bvec2 mask;  // EXPECT: warning@:15 case-uniform-unbound "uniform 'mask' is used but never bound (it renders as zero) by case "
+uniform vec2 scale;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'scale' is used but never bound (it renders as zero) by case "
+uniform vec4 color4;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'color4' is used but never bound (it renders as zero) by case "
+uniform mat2 rot;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'rot' is used but never bound (it renders as zero) by case "
+uniform int modes[2];  // EXPECT: warning@:13 case-uniform-unbound "uniform 'modes' is used but never bound (it renders as zero) by case "
+uniform vec3 offsets[2];  // EXPECT: warning@:14 case-uniform-unbound "uniform 'offsets' is used but never bound (it renders as zero) by case "
+uniform float ambient;              // read only through a function main calls -- EXPECT: warning@:15 case-uniform-unbound "uniform 'ambient' is used but never bound (it renders as zero) by case "
+uniform vec3 lightColor;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but never bound (it renders as zero) by case "
 uniform vec3 viewPos;               // shadercheck sets it to the camera position
 uniform sampler2D diffuseMap;       // a sampler: it takes a texture, not a value, and is not judged here
 uniform float unusedBias;           // NOLINT(unused-uniform): read nowhere, so GL drops it

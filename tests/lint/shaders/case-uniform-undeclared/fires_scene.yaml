@@ -30,4 +30,4 @@ uniforms:
   lightColor: [1, 1, 1]                  # the flat name of a struct member -- EXPECT: warning@:15 case-uniform-undeclared "'lightColor' is not a uniform of the shader pair; did you mean 'light.color'?"
   weight: [1, 2, 3]                      # an array's name without its s -- EXPECT: warning@:11 case-uniform-undeclared "'weight' is not a uniform of the shader pair; did you mean 'weights'?"
   viewpos: [0, 0, 3]                     # a built-in's name in the wrong case -- EXPECT: warning@:12 case-uniform-undeclared "'viewpos' is not a uniform of the shader pair; did you mean 'viewPos'?"
-  lightPos: [1.2, 1, 2]                  # the flat name from an earlier chapter; the pair has light.position -- EXPECT: warning@:13 case-uniform-undeclared "'lightPos' is not a uniform of the shader pair"
+  lightPos: [1.2, 1, 2]                  # the flat name from an earlier chapter; the pair has light.position -- EXPECT: warning@:13 case-uniform-undeclared "'lightPos' is not a uniform of the shader pair; did you mean 'light.position'?"

@@ -3,7 +3,9 @@
 name: undeclared-element0-silent
 shaders: {vertex: scene.vert, fragment: scene.frag}
 uniforms:
-  weights[0]: 1                          # element 0 by name: GL's own name for the array
+  weights[0]: 1                          # element 0 by name: GL's own name for the array ...
+  weights[1]: 2                          # ... and the other elements by theirs (each used element is bound)
+  weights[2]: 3
   pointLights[0]: {position: [1, 1, 1], color: [1, 1, 1]}   # one element of the array as a mapping
   pointLights[1]: {position: [0, 1, 1], color: [1, 1, 0]}
   projection: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]   # used by the vertex stage

@@ -15,6 +15,8 @@ uniforms:
   lamps[0].cutOff: {camera: position}    # the camera's position (three numbers) for a float -- EXPECT: error@:20 case-value-type "'lamps[0].cutOff': the program declares float, which needs a single number, but the case gives a list of 3 numbers"
   lamps[1]: {position: [0, 1, 0], direction: {camera: direction}, cutOff: [0.8, 0.9]}  # a list in a list-of-structs element (its {camera: direction} fits) -- EXPECT: error@:75 case-value-type "'lamps[1].cutOff': the program declares float, which needs a single number, but the case gives a list of 2 numbers"
   weights[0]: [0.2, 0.3]                 # element 0 by name takes one number -- EXPECT: error@:15 case-value-type "'weights[0]': the program declares float, which needs a single number, but the case gives a list of 2 numbers"
+  weights[1]: 0.3
+  weights[2]: 0.5
   tint4: {camera: position}              # three numbers for a vec4 -- EXPECT: error@:10 case-value-type "'tint4': the program declares vec4, which needs a list of 4 numbers, but the case gives a list of 3 numbers"
   rot: [[1, 0], [0, 1]]
   basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]

@@ -12,7 +12,9 @@ uniforms:
   lamps[1].position: [2, 0, 0]           # one member of one element
   lamps[1].direction: [0, 0, 1]
   lamps[1].cutOff: {cos_deg: 17.5}
-  weights: 1.0                           # a single number for a float[3] binds element 0
+  weights: 1.0                           # a single number for a float[3] binds element 0 ...
+  weights[1]: 2                          # ... and the other elements are bound one by one
+  weights[2]: 3
   rot: [[1, 0], [0, 1]]
   basis: [[2, 0, 0], [0, 2, 0], [0, 0, 2]]
   cells: [1, 1]
