@@ -8,7 +8,7 @@ uniform vec3 lightPos;
 uniform vec3 lightColor; // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but never bound (it renders as zero) by case "
 uniform float strengths[3]; // EXPECT: warning@:15 case-uniform-unbound "uniform 'strengths' is used but never bound (it renders as zero) by case "
 uniform int mode; // EXPECT: warning@:13 case-uniform-unbound "uniform 'mode' is used but never bound (it renders as zero) by case "
-uniform sampler2D tex;
+uniform sampler2D tex; // EXPECT: warning@:19 case-uniform-unbound "sampler 'tex' (sampler2D) is used but never given a texture (run stops with an error: it would read whatever unit 0 holds; add `tex: {texture: PATH}` or `{generate: ...}`) by case "
 uniform vec3 viewPos;
 void main()
 {

@@ -10,3 +10,4 @@ uniforms:
     shininess: 32
   strengths: [1, 2, 3]
   mode: 1
+  tex: {generate: solid, color: [1, 1, 1]}

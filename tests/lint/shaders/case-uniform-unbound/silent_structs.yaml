@@ -1,4 +1,4 @@
-# Every used member bound, in each form a case may write; unused and sampler members left out.
+# Every used member bound, in each form a case may write (the sampler member with a texture); unused members left out.
 name: unbound-structs-silent
 shaders: {vertex: structs.vert, fragment: structs.frag}
 uniforms:
@@ -11,7 +11,8 @@ uniforms:
   spot.position: camera                  # light-caster shorthands bind like numbers
   spot.direction: {camera: direction}
   spot.cutOff: {cos_deg: 12.5}
-  material.specular: [0.5, 0.5, 0.5]     # the sampler member takes a texture and is not judged here
+  material.diffuse: {generate: solid, color: [1, 1, 1]}   # the sampler member takes a texture
+  material.specular: [0.5, 0.5, 0.5]
   material.shininess: 32                 # emission is read nowhere: GL drops it, nothing to bind
   kernel.w: [0.25, 0.5, 0.25]            # an array inside a struct, whole
   kernel: {step: [1, 0]}

@@ -1,4 +1,4 @@
-# Every used uniform of the types pair bound; samplers and the built-ins are left to shadercheck.
+# Every used uniform of the types pair bound, the sampler with a texture; the built-ins are left to shadercheck.
 name: unbound-types-silent
 shaders: {vertex: types.vert, fragment: types.frag}
 uniforms:
@@ -18,4 +18,5 @@ uniforms:
   offsets: [[0, 0, 0], [1, 1, 1]]        # a whole vec3[2] by its base name
   ambient: 0.1                           # read through a helper main calls
   lightColor: [1, 1, 1]
+  diffuseMap: {generate: checker, size: 8, cells: 2}
   model: [[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]   # a built-in the case overrides

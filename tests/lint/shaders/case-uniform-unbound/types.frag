@@ -17,7 +17,7 @@ uniform vec3 offsets[2];  // EXPECT: warning@:14 case-uniform-unbound "uniform '
 uniform float ambient;              // read only through a function main calls -- EXPECT: warning@:15 case-uniform-unbound "uniform 'ambient' is used but never bound (it renders as zero) by case "
 uniform vec3 lightColor;  // EXPECT: warning@:14 case-uniform-unbound "uniform 'lightColor' is used but never bound (it renders as zero) by case "
 uniform vec3 viewPos;               // shadercheck sets it to the camera position
-uniform sampler2D diffuseMap;       // a sampler: it takes a texture, not a value, and is not judged here
+uniform sampler2D diffuseMap;       // a sampler: it takes a texture, which fires_types.yaml does not give -- EXPECT: warning@:19 case-uniform-unbound "sampler 'diffuseMap' (sampler2D) is used but never given a texture (run stops with an error: it would read whatever unit 0 holds; add `diffuseMap: {texture: PATH}` or `{generate: ...}`) by case "
 uniform float unusedBias;           // NOLINT(unused-uniform): read nowhere, so GL drops it
 uniform float helperOnly;           // NOLINT(unused-uniform): read only by a function nothing calls
 uniform float exposure;             // NOLINT(case-uniform-unbound): suppressed at its declaration
