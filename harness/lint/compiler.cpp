@@ -2,6 +2,7 @@
 
 #include <glslang/Public/ShaderLang.h>
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <mutex>
@@ -81,6 +82,51 @@ void ensure_glslang_initialized() {
   std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
+namespace {
+
+// The column of the directive's '#' (0 when the text has no such directive).
+int directive_column(const StageUnit& unit, const std::string& name) {
+  for (const glsl::Directive& d : unit.scan.lexed.directives)
+    if (d.name == name) return d.column;
+  return 0;
+}
+
+bool starts_with_bom(const std::string& text) { return text.compare(0, 3, "\xEF\xBB\xBF") == 0; }
+
+// A UTF-8 byte-order mark before the first line: glslang (and Mesa) stop at it with
+// "unexpected token" and nothing else, so its errors on that line are replaced by one that
+// names the mark and how to remove it.
+void replace_bom_errors(const StageUnit& unit, Diagnostics& out) {
+  if (!starts_with_bom(unit.source.text)) return;
+  const std::string file = unit.source.files[0];
+  size_t before = out.size();
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [&](const Diagnostic& d) {
+                             return d.severity == Severity::error && d.file == file && d.line == 1;
+                           }),
+            out.end());
+  if (out.size() == before) return;
+  std::string what = unit.scan.version_line == 1 ? "precedes '#version'" : "starts the file";
+  out.insert(out.begin(),
+             Diagnostic{file, 1, 1, Severity::error, rule_id::kCompile,
+                        "a UTF-8 byte-order mark (the bytes EF BB BF) " + what +
+                            ": glslang ('unexpected token') and Mesa ('unexpected HASH_TOKEN') reject the shader there; save the file as "
+                            "UTF-8 without a BOM (\"UTF-8\", not \"UTF-8 with BOM\", in the editor's encoding) or "
+                            "remove it with sed -i '1s/^\\xEF\\xBB\\xBF//' FILE"});
+}
+
+// "#version: compute shaders require ..." (glslang's checks of the directive, unlocated): on
+// the #version line when there is one, else on the file.
+Diagnostic directive_message(const StageUnit& unit, Severity sev, const std::string& rule, const std::string& name,
+                             const std::string& msg) {
+  int line = name == "#version" ? unit.scan.version_line : 0;
+  int col = line ? directive_column(unit, name.substr(1)) : 0;
+  Origin o = unit.source.origin(line);
+  return Diagnostic{unit.source.files[o.file], line ? o.line : 0, col, sev, rule, trim(msg)};
+}
+
+}  // namespace
+
 Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, const std::string& rule) {
   Diagnostics out;
   std::istringstream in(log);
@@ -97,6 +143,12 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
     size_t name_end = rest.find(':');
     if (name_end == std::string::npos) continue;
     std::string name = rest.substr(0, name_end);
+    if (name.size() > 1 && name[0] == '#') {
+      // A message about a directive as a whole, without a line: the reason a geometry or
+      // compute shader without #version is rejected ("#version: geometry shaders require ...").
+      out.push_back(directive_message(unit, sev, rule, name, rest.substr(name_end + 1)));
+      continue;
+    }
     bool number = !name.empty() && name.find_first_not_of("0123456789") == std::string::npos;
     if (name != kLogName && !number) continue;
     rest = rest.substr(name_end + 1);
@@ -132,6 +184,7 @@ Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, con
     int col = glslang_column > 0 ? glslang_column : column_of(unit, expanded_line, token);
     out.push_back(Diagnostic{unit.source.files[o.file], o.line, col, sev, rule, msg});
   }
+  replace_bom_errors(unit, out);
   return out;
 }
 

@@ -196,7 +196,11 @@ bool load_source(const std::string& path, const std::vector<std::string>& includ
 
 ScannedSource scan_source(const std::string& text) {
   ScannedSource s;
-  s.lexed = glsl::lex(text);
+  // A UTF-8 byte-order mark is lexed as blanks (same offsets): the directive after it is
+  // still the file's #version for the front end and the rules. glslang is given the text
+  // as it is and rejects the mark, which its log parser names (lint/compiler.cpp).
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) s.lexed = glsl::lex("   " + text.substr(3));
+  else s.lexed = glsl::lex(text);
   for (const glsl::Token& t : s.lexed.tokens)
     if (!t.directive) s.tokens.push_back(t);
   glsl::VersionDirective v = glsl::find_version(s.lexed);

@@ -234,6 +234,27 @@ TEST(Versions, AFileWithoutVersionIs110UnlessConfigured) {
   EXPECT_EQ(count_rule(b, "config-value"), 1) << dump(b);
 }
 
+// missing-version suggests the directive the project configured, not the lab's 3.30 core.
+TEST(Versions, MissingVersionSuggestsTheConfiguredDefault) {
+  std::string d = folder("noversion-es");
+  write(d + "/m.frag", "precision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  LintOptions o = no_config();
+  o.default_version = 300;
+  o.default_profile = "es";
+  Linter l(o);
+  LintResult r = l.lint_file(d + "/m.frag");
+  ASSERT_EQ(count_rule(r, "missing-version"), 1) << dump(r);
+  for (const auto& f : r.diagnostics) {
+    if (f.rule == "missing-version")
+      EXPECT_EQ(f.message, "no #version directive: checked as GLSL 3.00 es (default-version from --default-version); "
+                           "start the file with the version it is written for, e.g. '#version 300 es'");
+    // glslang checks an ES 3.00 file only with the directive: its reasons (glslang's lines
+    // "#version: ...", without a line number) are kept, not "glslang rejected the shader".
+    if (f.rule == "compile") EXPECT_EQ(f.message.find("glslang rejected"), std::string::npos) << dump(r);
+  }
+  EXPECT_GE(count_rule(r, "compile"), 1) << dump(r);
+}
+
 TEST(Config, DuplicateKeysAndAliasBombsAreLocatedErrors) {
   std::string d = folder("config");
   write(d + "/dup.yaml", "rules:\n  float-equality: off\n  float-equality: error\n");

@@ -2,7 +2,10 @@
 // to glslang's own default), so `in`/`out`/`layout` fail with errors that do not name the
 // cause, and a core-profile context (macOS) refuses it. shadercheck checks such a file as
 // 1.10, as drivers do, unless the project says otherwise (default-version in
-// .shadercheck-lint.yaml, or --default-version); the finding says which.
+// .shadercheck-lint.yaml, or --default-version); the finding says which. A `#version` with no
+// number is reported too (drivers reject it; it is checked like a file without one). A UTF-8
+// byte-order mark before #version is not this rule's: the directive is there, and the
+// compile finding names the mark (compiler.cpp).
 #include "core/rule_ids.h"
 #include "lint/rules/rules.h"
 
@@ -12,6 +15,23 @@ namespace {
 std::string version_text(int v, const std::string& profile) {
   std::string s = std::to_string(v / 100) + "." + std::to_string(v % 100 / 10) + std::to_string(v % 10);
   return profile.empty() ? s : s + " " + profile;
+}
+
+// What the file is checked as, and where that comes from.
+std::string checked_as(const Language& l) {
+  if (l.default_from.empty())
+    return "checked as GLSL 1.10, what desktop drivers compile it as (set default-version in .shadercheck-lint.yaml "
+           "or give --default-version to check it as another)";
+  return "checked as GLSL " + version_text(l.default_version, l.default_profile) + " (default-version from " +
+         l.default_from + ")";
+}
+
+// The directive to suggest: the configured default when there is one (the project said what
+// its files are written for), else the lab's 3.30 core.
+std::string suggested_directive(const Language& l) {
+  if (l.default_from.empty()) return "#version 330 core";
+  std::string s = "#version " + std::to_string(l.default_version);
+  return l.default_profile.empty() ? s : s + " " + l.default_profile;
 }
 
 class MissingVersion : public Rule {
@@ -29,13 +49,23 @@ class MissingVersion : public Rule {
   void check_stage(const StageUnit& unit, Findings& out) const override {
     if (unit.scan.version != 0) return;
     const Language& l = unit.language;
-    std::string how = l.default_from.empty()
-                          ? "checked as GLSL 1.10, what desktop drivers compile it as (set default-version in "
-                            ".shadercheck-lint.yaml or give --default-version to check it as another)"
-                          : "checked as GLSL " + version_text(l.default_version, l.default_profile) + " (default-version from " +
-                                l.default_from + ")";
-    out.add(unit, 1, 1, "no #version directive: " + how + "; start the file with the version it is written for, e.g. "
-                        "'#version 330 core'");
+    const std::string fix = "'" + suggested_directive(l) + "'";
+    if (unit.scan.version_line != 0) {
+      // `#version` alone (or `#version core`): the directive is there, its number is not.
+      out.add(unit, unit.scan.version_line, version_column(unit),
+              "#version has no version number: " + checked_as(l) + "; write the version the file is written for, "
+              "e.g. " + fix);
+      return;
+    }
+    out.add(unit, 1, 1, "no #version directive: " + checked_as(l) + "; start the file with the version it is written "
+                        "for, e.g. " + fix);
+  }
+
+ private:
+  static int version_column(const StageUnit& unit) {
+    for (const glsl::Directive& d : unit.scan.lexed.directives)
+      if (d.name == "version") return d.column;
+    return 1;
   }
 };
 
