@@ -4,5 +4,5 @@ layout(location = 0) in vec3 aPos;
 
 void main()
 {
-    gl_Position = vec4(aPos, 1.0 / 0.0); // EXPECT: warning@:30 constant-nan-inf "constant expression folds to infinity: undefined behaviour (division by zero, pow/sqrt/log of an invalid argument or normalize of a zero vector)"
+    gl_Position = vec4(aPos, 1.0 / 0.0); // EXPECT: warning@:30 constant-nan-inf "constant expression folds to infinity: undefined behaviour (division by zero, pow/sqrt/log/inversesqrt/asin/acos/atanh of an invalid argument or normalize of a zero vector)"
 }
