@@ -7,7 +7,7 @@ void main()
 {
     float x = 0.0;
     for (int i = 0; i < 100000; ++i) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 100000 iterations: llvmpipe of Mesa 22 (Debian 12) silently stops after 65535, so the result differs from a GPU's there (Mesa 25's does not stop)"
-    for (int i = 0; i <= 70000; i++) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 70000 iterations: llvmpipe of Mesa 22 (Debian 12) silently stops after 65535"
+    for (int i = 0; i <= 70000; i++) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 70001 iterations: llvmpipe of Mesa 22 (Debian 12) silently stops after 65535"
     for (int i = 0; i > -200000; --i) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 200000 iterations"
     for (int i = 0; i < 300000; i += 2) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 150000 iterations"
     for (int i = 0; i != 80000; ++i) { x += step_; } // EXPECT: warning@:5 loop-bound-too-large "loop may run 80000 iterations"
