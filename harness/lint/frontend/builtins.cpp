@@ -244,4 +244,12 @@ bool builtin_writes_argument(const std::string& name, size_t index, size_t arity
   return false;
 }
 
+bool builtin_takes_integer(const std::string& name, size_t index, size_t arity) {
+  auto it = tables().functions.find(name);
+  if (it == tables().functions.end()) return true;  // unknown: assume it may
+  for (const Signature& s : it->second)
+    if (s.params.size() == arity && index < arity && s.params[index].is_integer()) return true;
+  return false;
+}
+
 }  // namespace sc::lint

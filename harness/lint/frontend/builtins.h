@@ -44,4 +44,9 @@ bool builtin_call_type(const BuiltinTarget& target, const std::string& name, con
 // inout parameter: modf's second, uaddCarry's third).
 bool builtin_writes_argument(const std::string& name, size_t index, size_t arity);
 
+// True when some overload of `name` with `arity` parameters takes an integer (int or uint, scalar
+// or vector) at `index`, in any version: an integer argument there may stay an integer. False
+// for sqrt's or mix()'s weight, which convert an int argument to float.
+bool builtin_takes_integer(const std::string& name, size_t index, size_t arity);
+
 }  // namespace sc::lint

@@ -23,7 +23,7 @@ void main()
     vec2 pair = vec2(1/2, 1/3); // EXPECT: warning@:23 integer-division "integer division 1/2 is 0, not 0.5; write 1.0/2.0", warning@:28 integer-division "integer division 1/3 is 0, not 0.3333; write 1.0/3.0"
     float octal = 010/3; // EXPECT: warning@:22 integer-division "integer division 010/3 is 2, not 2.667; write 8.0/3.0"
     float unsigned_ = float(5u/2u); // EXPECT: warning@:31 integer-division "integer division 5u/2u is 2, not 2.5; write 5.0/2.0"
-    float negated = -1/2; // EXPECT: warning@:23 integer-division "integer division 1/2 is 0, not 0.5; write 1.0/2.0"
+    float negated = -1/2; // EXPECT: warning@:23 integer-division "integer division -1/2 is 0, not -0.5; write -1.0/2.0"
     float pi = 22/7; // EXPECT: warning@:18 integer-division "integer division 22/7 is 3, not 3.143; write 22.0/7.0"
     float scaled_after = 7 / 2 * 1.0; // EXPECT: warning@:28 integer-division "integer division 7/2 is 3, not 3.5; write 7.0/2.0"
     float blend = mix(TexCoords.x, TexCoords.y, 1/2); // EXPECT: warning@:50 integer-division "integer division 1/2 is 0, not 0.5; write 1.0/2.0"
