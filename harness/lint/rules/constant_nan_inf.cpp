@@ -86,8 +86,13 @@ std::string message(const Expr& outer, const Expr& origin) {
     return head + ": undefined behaviour (division by zero, pow/sqrt/log/inversesqrt/asin/acos/atanh of an invalid "
                   "argument or normalize of a zero vector)";
   bool single = origin.value->base == BaseType::float_;
-  return head + ": the value overflows (it exceeds the largest " + (single ? "float, 3.4e38" : "double, 1.8e308") +
-         "), e.g. exp() of a large argument or a product of large numbers";
+  std::string msg = head + ": the value overflows (it exceeds the largest " +
+                    (single ? "float, 3.4e38" : "double, 1.8e308") +
+                    "), e.g. exp() of a large argument or a product of large numbers";
+  // `double d = 1e100;`: the literal is a float, and only then a double.
+  if (origin.kind == ExprKind::literal && single && origin.converted_to == BaseType::double_)
+    msg += "; a double literal needs the lf suffix (" + origin.text + "lf)";
+  return msg;
 }
 
 class ConstantNanInf : public Rule {

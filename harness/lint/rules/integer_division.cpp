@@ -68,6 +68,9 @@ bool passes_on(const Expr& p, const Expr* x, bool arithmetic) {
 // the integer argument is converted to float (sqrt(int), mix(a, b, int)).
 bool builtin_makes_float(const Expr& p, const Expr* x) {
   if (p.kind != ExprKind::call || p.call != CallKind::builtin || !x->type.is_integer()) return false;
+  // floor(i / 2048) and trunc(i / n) drop the fraction anyway (floor of a negative quotient
+  // differs, but that is what rounding toward zero is asked for, not a lost fraction).
+  if (p.text == "floor" || p.text == "trunc") return false;
   for (size_t i = 0; i < p.args.size(); ++i)
     if (p.args[i] == x) return !builtin_takes_integer(p.text, i, p.args.size());
   return false;

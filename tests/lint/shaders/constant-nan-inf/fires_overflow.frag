@@ -16,5 +16,7 @@ void main()
     // The same value as a double is finite: only double's range (1.8e308) overflows.
     double i = 1e30lf * 1e30lf;
     double j = 1e300lf * 1e300lf; // EXPECT: warning@:16 constant-nan-inf "constant expression folds to infinity: the value overflows (it exceeds the largest double, 1.8e308), e.g. exp() of a large argument or a product of large numbers"
-    FragColor = vec4(a + b + c + d + e + f + g + h + float(i) + float(j));
+    // Without lf a literal is a float, whatever it initializes.
+    double k = 1e100; // EXPECT: warning@:16 constant-nan-inf "constant expression folds to infinity: the value overflows (it exceeds the largest float, 3.4e38), e.g. exp() of a large argument or a product of large numbers; a double literal needs the lf suffix (1e100lf)"
+    FragColor = vec4(a + b + c + d + e + f + g + h + float(i) + float(j) + float(k));
 }

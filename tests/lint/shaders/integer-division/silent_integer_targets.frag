@@ -22,6 +22,8 @@ void main()
     int magnitude = abs(count / 3);
     // Rounding down to a multiple of 2 on purpose: only literal arithmetic is followed.
     float even = float(count / 2 * 2);
-    FragColor = vec4(float(q + k + halved() + clamped + magnitude) + sum + picked + even) +
+    // floor() and trunc() drop the fraction anyway.
+    float layer = floor(count / 2048) + trunc(count / 16);
+    FragColor = vec4(float(q + k + halved() + clamped + magnitude) + sum + picked + even + layer) +
                 texelFetch(tex, texel, 0);
 }
