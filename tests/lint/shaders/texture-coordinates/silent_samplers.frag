@@ -5,10 +5,10 @@ in vec4 ProjCoord;
 in vec3 VolumeCoord;
 in vec3 Direction;
 in vec2 TexCoords;
-uniform sampler2DShadow shadowMap;
+uniform sampler2DShadow shadowMap; // EXPECT: warning@:25 case-uniform-unbound "'shadowMap' (sampler2DShadow) is used but never given a texture (a case gives textures only to single sampler2D uniforms, so run stops with an error)"
 uniform sampler2D projected;
-uniform sampler3D volume;
-uniform samplerCube environment;
+uniform sampler3D volume; // EXPECT: warning@:19 case-uniform-unbound "'volume' (sampler3D) is used but never given a texture (a case gives textures only to single sampler2D uniforms, so run stops with an error)"
+uniform samplerCube environment; // EXPECT: warning@:21 case-uniform-unbound "'environment' (samplerCube) is used but never given a texture (a case gives textures only to single sampler2D uniforms, so run stops with an error)"
 uniform sampler2D diffuseMap;
 void main()
 {
