@@ -49,18 +49,19 @@ std::string spelled(const Expr* e) {
 enum class Kind { unknown, cosine, angle };
 
 // What a variable's or member's name says it holds, by its parts (lint/cube_inputs.h splits
-// them): cosTheta and cosCutoff are cosines, cutoffAngle, coneDeg and outerRad angles (the
-// "cutoff" in cutoffAngle does not make it a cosine), and a cut-off otherwise is the chapters'
-// cosine (light.cutOff, spotCutoff).
+// them): cosTheta and cosCutoff are cosines; a unit (coneDeg, cutOffRadians) makes an angle; a
+// cut-off otherwise is the chapters' cosine (light.cutOff, spotCutoff). "angle" alone says
+// nothing: cutoffAngle may be radians, and public code keeps cosines in angleOuterCone.
 Kind named_kind(const std::string& name) {
   static const std::set<std::string> cosine = {"cos", "cosine"};
-  static const std::set<std::string> angle = {"angle", "angles", "deg",    "degree",
-                                              "degrees", "rad",  "radian", "radians"};
+  static const std::set<std::string> unit = {"deg", "degree", "degrees", "rad", "radian", "radians"};
   const std::vector<std::string> parts = name_parts(name);
-  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return cosine.count(p) > 0; }))
-    return Kind::cosine;
-  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return angle.count(p) > 0; }))
-    return Kind::angle;
+  auto has = [&](const std::set<std::string>& words) {
+    return std::any_of(parts.begin(), parts.end(), [&](const std::string& p) { return words.count(p) > 0; });
+  };
+  if (has(cosine)) return Kind::cosine;
+  if (has(unit)) return Kind::angle;
+  if (has({"angle", "angles"})) return Kind::unknown;
   return lower(name).find("cutoff") != std::string::npos ? Kind::cosine : Kind::unknown;
 }
 
