@@ -73,6 +73,7 @@ class Walker : public ValueFlow {
     if (e.op != Op::eq && e.op != Op::ne) return;
     if (!floating(e.args[0]) && !floating(e.args[1])) return;
     if (!computed(e.args[0], s) && !computed(e.args[1], s)) return;
+    if (same_expr(e.args[0], e.args[1])) return;  // x != x: the NaN test, exact
     if (sentinel_test(e.args[0], e.args[1]) || sentinel_test(e.args[1], e.args[0])) return;
     if (!reported_.insert({e.loc.line, e.loc.column}).second) return;  // a loop's condition is walked twice
     out_.add(unit_, e.loc,

@@ -1,7 +1,7 @@
 #version 330 core
 // Writes that leave the compared value exact: another component computed, a copied input
 // updated by a non-arithmetic operation, a write after the test, an update an exact value
-// replaces (clamp). No finding.
+// replaces (clamp), a value compared with itself. No finding.
 in vec3 Normal;
 in vec2 uv;
 flat in int id;
@@ -37,5 +37,8 @@ void main()
         acc.a = clamp(acc.a, 0.0, 1.0);
         acc.rgb += vec3(uv, 1.0) * 0.1;
     }
-    FragColor = vec4(c + start + acc.rgb, 1.0);
+    // A value compared with itself: the NaN test of shaders older than isnan().
+    float q = uv.x / uv.y;
+    if (q != q) q = 0.0;
+    FragColor = vec4(c + start + acc.rgb + q, 1.0);
 }
