@@ -93,26 +93,35 @@ int directive_column(const StageUnit& unit, const std::string& name) {
 
 bool starts_with_bom(const std::string& text) { return text.compare(0, 3, "\xEF\xBB\xBF") == 0; }
 
+// True when #version is the file's first token (after a byte-order mark, comments and blank
+// lines): glslang's "'#version': must occur first" is then the mark's doing too.
+bool version_comes_first(const StageUnit& unit) {
+  const std::vector<glsl::Token>& toks = unit.scan.lexed.tokens;
+  return unit.scan.version_line != 0 && !toks.empty() && toks[0].directive && toks[0].line == unit.scan.version_line;
+}
+
 // A UTF-8 byte-order mark before the first line: glslang (and Mesa) stop at it with
-// "unexpected token" and nothing else, so its errors on that line are replaced by one that
-// names the mark and how to remove it.
+// "unexpected token", so its errors on that line (and a "#version must occur first" it causes)
+// are replaced by one that names the mark and how to remove it.
 void replace_bom_errors(const StageUnit& unit, Diagnostics& out) {
   if (!starts_with_bom(unit.source.text)) return;
   const std::string file = unit.source.files[0];
+  const bool version_first = version_comes_first(unit);
+  auto caused = [&](const Diagnostic& d) {
+    if (d.severity != Severity::error || d.file != file) return false;
+    return d.line == 1 || (version_first && d.line == unit.scan.version_line &&
+                           d.message.find("must occur first") != std::string::npos);
+  };
   size_t before = out.size();
-  out.erase(std::remove_if(out.begin(), out.end(),
-                           [&](const Diagnostic& d) {
-                             return d.severity == Severity::error && d.file == file && d.line == 1;
-                           }),
-            out.end());
+  out.erase(std::remove_if(out.begin(), out.end(), caused), out.end());
   if (out.size() == before) return;
-  std::string what = unit.scan.version_line == 1 ? "precedes '#version'" : "starts the file";
-  out.insert(out.begin(),
-             Diagnostic{file, 1, 1, Severity::error, rule_id::kCompile,
-                        "a UTF-8 byte-order mark (the bytes EF BB BF) " + what +
-                            ": glslang ('unexpected token') and Mesa ('unexpected HASH_TOKEN') reject the shader there; save the file as "
-                            "UTF-8 without a BOM (\"UTF-8\", not \"UTF-8 with BOM\", in the editor's encoding) or "
-                            "remove it with sed -i '1s/^\\xEF\\xBB\\xBF//' FILE"});
+  std::string what = version_first ? "precedes '#version'" : "starts the file";
+  out.insert(out.begin(), Diagnostic{file, 1, 1, Severity::error, rule_id::kCompile,
+                                     "a UTF-8 byte-order mark (the bytes EF BB BF) " + what +
+                                         ": glslang ('unexpected token') and Mesa reject "
+                                         "the shader there; save the file as UTF-8 without a BOM (\"UTF-8\", not "
+                                         "\"UTF-8 with BOM\", in the editor's encoding) or remove it with sed -i "
+                                         "'1s/^\\xEF\\xBB\\xBF//' FILE"});
 }
 
 // "#version: compute shaders require ..." (glslang's checks of the directive, unlocated): on

@@ -134,7 +134,10 @@ bool passing_tests(Op op, double t0, double step, double bound, double& m) {
   double q = snap((bound - t0) / step);
   bool holds = op == Op::lt ? t0 < bound : op == Op::le ? t0 <= bound : op == Op::gt ? t0 > bound
              : op == Op::ge ? t0 >= bound : t0 != bound;
-  if (!holds) return (m = 0), true;
+  if (!holds) {
+    m = 0;
+    return true;
+  }
   if (q < 0) return false;  // stepping away from the bound: it ends only by wrapping around, if at all
   switch (op) {
     case Op::lt: case Op::gt: m = std::ceil(q); return true;
@@ -245,7 +248,12 @@ class PassCounter {
     Trip t = trip_of(s, before, ast_);
     double p0 = prefix_;
     Cost body = statement(s.body, {}, in_known || t.known);
-    if (!t.known) return {1 + body.passes, body.reported};  // counted as one iteration
+    if (!t.known) {
+      // Counted as one iteration: its body once (whose loops added their passes to prefix_), and
+      // one pass for the test.
+      if (!in_known) prefix_ += 1;
+      return {1 + body.passes, body.reported};
+    }
     // The passes until its last iteration ends (what must stay within the limit for it to
     // finish), and all it costs (a for/while loop's failing test is one more pass).
     double needed = t.n * body.passes, all = needed;
