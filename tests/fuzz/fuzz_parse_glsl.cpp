@@ -12,7 +12,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
   for (sc::lint::Stage stage : {sc::lint::Stage::vertex, sc::lint::Stage::fragment}) {
-    std::unique_ptr<sc::lint::SyntaxTree> tree = sc::lint::parse_glsl(text, sc::lint::ParseOptions{stage});
+    sc::lint::ParseOptions options;
+    options.stage = stage;
+    std::unique_ptr<sc::lint::SyntaxTree> tree = sc::lint::parse_glsl(text, options);
     const sc::lint::TranslationUnit& unit = tree->unit;
     sc::lint::global_use(unit);
     sc::lint::local_definitions(unit);
