@@ -22,16 +22,18 @@ class Builder {
   bool full() const { return out_.size() >= limit_; }
   std::vector<Repair> take() { return std::move(out_); }
 
-  // Replace the student's bytes [begin, end) by `replacement`.
-  void emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
+  // Replace the student's bytes [begin, end) by `replacement`; false when it is not kept
+  // (full, no change, or the same text as an earlier repair). `last()` is the one kept.
+  bool emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
             std::vector<std::string> added = {}, std::vector<std::string> removed = {});
-  void emit_tokens(const std::string& op, size_t first, size_t last, const std::string& replacement,
+  bool emit_tokens(const std::string& op, size_t first, size_t last, const std::string& replacement,
                    std::vector<std::string> added = {}, std::vector<std::string> removed = {}) {
-    emit(op, s.tokens()[first].begin, s.tokens()[last].end, replacement, std::move(added), std::move(removed));
+    return emit(op, s.tokens()[first].begin, s.tokens()[last].end, replacement, std::move(added), std::move(removed));
   }
   // A repair whose text was built whole (a rename in several places); [begin, end) is the place shown.
-  void emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement, std::string text,
+  bool emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement, std::string text,
                  std::vector<std::string> added, std::vector<std::string> removed, bool one_range = false);
+  Repair& last() { return out_.back(); }
 
   // The student's statement holding token i, or -1.
   int statement_at(size_t i) const;
@@ -74,6 +76,7 @@ void operators(Builder& b);
 void matrix_orders(Builder& b);
 void inverse_mutants(Builder& b);  // reversed subtraction, reflect's sign and arguments, swaps
 void uniform_for_constant(Builder& b);
+void unmix(Builder& b);             // mix(a, b, t) made a product or a sum
 void removals(Builder& b);          // a term, factor, call, minus or divisor too many
 
 }  // namespace sc::repair

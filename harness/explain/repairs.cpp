@@ -62,17 +62,17 @@ Builder::Builder(const ShaderView& student, const ShaderView* reference, size_t 
   if (r) a = align(s, *r);
 }
 
-void Builder::emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
+bool Builder::emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
                    std::vector<std::string> added, std::vector<std::string> removed) {
-  if (end < begin || end > s.text().size()) return;
-  emit_text(op, begin, end, replacement, s.text().substr(0, begin) + replacement + s.text().substr(end),
+  if (end < begin || end > s.text().size()) return false;
+  return emit_text(op, begin, end, replacement, s.text().substr(0, begin) + replacement + s.text().substr(end),
             std::move(added), std::move(removed), true);
 }
 
-void Builder::emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement,
+bool Builder::emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement,
                         std::string text, std::vector<std::string> added, std::vector<std::string> removed,
                         bool one_range) {
-  if (full() || text == s.text() || !seen_.insert(text).second) return;
+  if (full() || text == s.text() || !seen_.insert(text).second) return false;
   Repair rp;
   rp.op = op;
   rp.begin = begin, rp.end = end;
@@ -87,6 +87,7 @@ void Builder::emit_text(const std::string& op, size_t begin, size_t end, const s
   rp.inside = enclosing_call(s, begin);
   rp.one_range = one_range;
   out_.push_back(std::move(rp));
+  return true;
 }
 
 int Builder::statement_at(size_t i) const {
@@ -227,6 +228,12 @@ void restore_statements(Builder& b) {
       if (!theirs.count(n)) added.push_back(n);
     for (const std::string& n : theirs)
       if (!names.count(b.reference_name(n))) removed.push_back(n);
+    // A mix() taken out is how the colour was put together (names_in leaves calls out).
+    for (size_t k = sf; k + 1 <= sl; ++k)
+      if (b.s.is(k, "mix") && b.s.is(k + 1, "(") && mine.find("mix(") == std::string::npos) {
+        removed.push_back("mix");
+        break;
+      }
     b.emit_tokens("restore-statement", sf, sl, mine, added, removed);
   }
 }
@@ -310,8 +317,8 @@ void restore_layouts(Builder& b) {
 }
 
 // A uniform the reference does not declare, renamed everywhere to the one it most
-// likely means (`lightcolor` for lightColor, `material.shinines`): the case binds
-// the reference's names, so the misspelt one stays zero.
+// likely means (`lightcolor` for lightColor, `material.shinines`, `lightPosition` for
+// lightPos): the case binds the reference's names, so the misspelt one stays zero.
 void restore_names(Builder& b) {
   if (!b.r) return;
   for (const auto& [name, type] : b.s.uniforms()) {
@@ -323,7 +330,17 @@ void restore_names(Builder& b) {
       const size_t d = lower(rn) == lower(name) ? 0 : edit_distance(lower(name), lower(rn));
       if (d < dist) dist = d, best = rn;
     }
-    if (best.empty()) continue;
+    if (best.empty()) {  // a longer or shorter name for the one uniform it can mean: lightPosition for lightPos
+      int found = 0;
+      for (const auto& [rn, rt] : b.r->uniforms()) {
+        const std::string x = lower(name), y = lower(rn);
+        const std::string& shorter = x.size() < y.size() ? x : y;
+        const std::string& longer = x.size() < y.size() ? y : x;
+        if (rt == type && !b.s.uniforms().count(rn) && shorter.size() >= 5 && longer.rfind(shorter, 0) == 0)
+          ++found, best = rn;
+      }
+      if (found != 1) continue;
+    }
     // The last part of the path is what differs (the member, or the whole name).
     const size_t dot = name.rfind('.'), rdot = best.rfind('.');
     const std::string from = name.substr(dot == std::string::npos ? 0 : dot + 1);
@@ -455,7 +472,7 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
   using namespace repair;
   for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names,
                   inverse_mutants, add_calls, add_terms, use_unused_locals, add_factors, regroup, operators,
-                  matrix_orders, insert_statements, restore_calls, uniform_for_constant, removals})
+                  matrix_orders, insert_statements, restore_calls, uniform_for_constant, unmix, removals})
     op(b);
   std::vector<Repair> out = b.take();
   std::map<std::string, int> ref;

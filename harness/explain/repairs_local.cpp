@@ -167,12 +167,15 @@ void add_factors(Builder& b) {
   const auto colours = b.colour_uniforms();
   for (const Range& r : colour_ranges(b)) {
     const auto names = b.s.names_in(r.first, r.last);
+    // A constant output colour (vec3(1.0)): one colour multiplied in only stands in for the product.
+    if (names.empty() && b.s.outputs().count(b.s.statements()[static_cast<size_t>(r.statement)].lhs)) continue;
     const auto ref = reference_names(b, r.statement);
     for (const std::string& c : colours) {
       if (names.count(c)) continue;
       // With a reference statement to go by: only what it has, or a colour left unused.
       if (b.reference_statement(r.statement) && !ref.count(c) && b.s.used().count(c)) continue;
-      b.emit_tokens("add-factor", r.first, r.last, wrap(b, r.first, r.last) + " * " + c, {c}, {});
+      if (b.emit_tokens("add-factor", r.first, r.last, wrap(b, r.first, r.last) + " * " + c, {c}, {}))
+        b.last().reused = b.s.used().count(c) > 0;
     }
   }
 }
@@ -294,17 +297,41 @@ void inverse_mutants(Builder& b) {
   }
 }
 
-// A constant colour (vec3(1.0)) where a colour uniform belongs.
+// A constant colour (vec3(1.0)) where a colour uniform belongs; not the whole colour of an
+// output (vec4(vec3(1.0), 1.0) is a constant output, which one uniform would only stand in for).
 void uniform_for_constant(Builder& b) {
   const auto& t = b.s.tokens();
   const auto colours = b.colour_uniforms();
+  std::set<std::pair<size_t, size_t>> whole_output;  // the tokens of each output's whole colour
+  for (const Range& r : colour_ranges(b))
+    if (b.s.outputs().count(b.s.statements()[static_cast<size_t>(r.statement)].lhs))
+      whole_output.insert({r.first, r.last});
   for (size_t i = 0; i + 1 < t.size(); ++i) {
     if (!b.s.is(i, "vec3") || !b.s.is(i + 1, "(")) continue;
     const size_t close = b.s.close_of(i + 1);
     bool constant = close < t.size();
     for (size_t k = i + 2; constant && k < close; ++k) constant = t[k].kind == Token::number || b.s.is(k, ",");
     if (!constant) continue;
+    if (whole_output.count({i, close})) continue;
     for (const std::string& c : colours) b.emit_tokens("uniform-for-constant", i, close, c, {c}, {});
+  }
+}
+
+// mix(a, b, t) where the reference puts the colour together otherwise: the product
+// (a) * b (a mix with objectColor) and the sum a + b (a mix of two terms).
+void unmix(Builder& b) {
+  if (b.r && reference_has(b, "mix")) return;
+  const auto& t = b.s.tokens();
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!b.s.is(i, "mix") || !b.s.is(i + 1, "(") || (i > 0 && b.s.is(i - 1, "."))) continue;
+    const size_t close = b.s.close_of(i + 1);
+    if (close >= t.size()) continue;
+    const auto args = b.split(i + 2, close - 1, ",");
+    if (args.size() != 3) continue;
+    const auto [af, al] = args[0];
+    const auto [cf, cl] = args[1];
+    b.emit_tokens("unmix", i, close, wrap(b, af, al) + " * " + wrap(b, cf, cl), {}, {"mix"});
+    b.emit_tokens("unmix", i, close, "(" + b.s.source(af, al) + " + " + b.s.source(cf, cl) + ")", {}, {"mix"});
   }
 }
 
