@@ -56,6 +56,8 @@ std::string term_of_name(const std::string& name) {
   return "";
 }
 
+bool is_colour(const std::string& term) { return term == "light-colour" || term == "object-colour"; }
+
 }  // namespace
 
 std::string code_quote(const std::string& s) {
@@ -241,8 +243,12 @@ CauseName name_cause(const Mutant& m, bool quote_line) {
     c.term = t.empty() ? c.term : t;
     c.phrase = code_quote(m.before) + " is not used: the render looks as if it were white, vec3(1.0)" + where;
   } else if (m.op == "swap-uniform") {
-    std::string t = term_of_name(m.after) == term_of_name(m.before) ? c.term : term_of_name(m.before);
-    if (c.term.empty() || lhs == "result" || lhs == "FragColor") c.term = t.empty() ? c.term : t;
+    const std::string belongs = term_of_name(m.before), used = term_of_name(m.after);
+    std::string t = used == belongs ? c.term : belongs;
+    // One colour for the other (objectColor where lightColor belongs in the specular term):
+    // the colour that belongs, whatever term the statement computes.
+    const bool colours = is_colour(belongs) && is_colour(used);
+    if (c.term.empty() || lhs == "result" || lhs == "FragColor" || colours) c.term = t.empty() ? c.term : t;
     c.phrase = code_quote(m.after) + " is used where " + code_quote(m.before) + " belongs" + where;
   } else if (m.op == "exponent" || (m.op == "scale-literal" && has(m.context, "pow("))) {
     bool exponent = m.op == "exponent" || m.context.find(m.before) > m.context.find(',');
@@ -319,13 +325,55 @@ std::string chapter_repair_term(const Repair& r) {
   return "";
 }
 
+// The lighting terms of the names an edit puts back, in the order its text has them;
+// in the fragment stage FragPos is part of a direction, not a term of its own.
+std::vector<std::string> restored_terms(const Repair& r, bool vertex) {
+  std::vector<std::string> out;
+  for (const Token& t : tokenize(r.replacement)) {
+    if (t.kind != Token::ident || std::find(r.added.begin(), r.added.end(), t.text) == r.added.end()) continue;
+    const std::string term = term_of_name(t.text);
+    if (!term.empty() && (vertex || term != "position") && std::find(out.begin(), out.end(), term) == out.end())
+      out.push_back(term);
+  }
+  return out;
+}
+
+// An edit of the final colour that puts back two or more of the sum's terms, or both colours
+// of the product, at once: the way the colour is put together is what is wrong (a constant
+// white, a mix(), the lamp's shader), not one of the terms.
+bool rebuilds_output(const std::vector<std::string>& restored) {
+  int sum = 0, colours = 0;
+  for (const std::string& t : restored) {
+    sum += t == "ambient" || t == "diffuse" || t == "specular";
+    colours += is_colour(t);
+  }
+  return sum >= 2 || colours >= 2;
+}
+
 }  // namespace
+
+std::vector<std::string> repair_terms(const Repair& r, bool vertex) {
+  const std::string one = repair_term(r, vertex);
+  // The object's colour multiplied into a term added after the product with it
+  // (`result += specular`): how the colour is put together, or the colour missing there.
+  if (one == "output" && r.op == "add-factor" && r.reused) return {"output", "object-colour"};
+  // A vertex shader's statement is about one thing (the position, or the normal).
+  if (vertex || one == "output" || (r.op != "restore-statement" && r.op != "restore-call")) return {one};
+  // Names of two terms put back by one edit: both mistakes, named together ("a; or b").
+  std::vector<std::string> restored = restored_terms(r, vertex);
+  if (restored.size() < 2 || !chapter_repair_term(r).empty()) return {one};
+  if (restored.size() > 2) restored.resize(2);
+  return restored;
+}
 
 std::string repair_term(const Repair& r, bool vertex) {
   const std::string fallback = vertex ? "position" : "output";
   std::string of_statement = term_of_name(r.assigns);
   if (vertex && (lower(r.assigns) == "normal")) of_statement = "normal";
   if (of_statement.empty()) of_statement = fallback;
+  // Whatever the vertex shader's normal statement gets wrong (view * model, the matrices of the
+  // position) is about the normal.
+  if (vertex && of_statement == "normal") return "normal";
   auto colour = [](const std::vector<std::string>& names) -> std::string {
     for (const std::string& n : names) {
       const std::string t = term_of_name(n);
@@ -342,6 +390,13 @@ std::string repair_term(const Repair& r, bool vertex) {
   if (!chapter.empty()) return chapter;
   if (r.inside == "pow-exponent") return "shininess";
   if (r.op == "restore-loop") return "lights";  // the chapters' one loop is over the point lights
+  if (r.inside == "reflect" && !r.added.empty()) {
+    // The light's position for its direction in reflect(): the light direction.
+    bool light = true;
+    for (const auto* names : {&r.added, &r.removed})
+      for (const std::string& n : *names) light = light && term_of_name(n) == "light-direction";
+    if (light) return "light-direction";
+  }
   if (r.op == "negate" || r.op == "swap-arguments" || r.inside == "reflect") return "reflection";
   if (r.op == "rename") {
     const std::string t = first_term(r.added);
@@ -358,6 +413,11 @@ std::string repair_term(const Repair& r, bool vertex) {
   }
   if (r.op == "add-factor" || r.op == "other-uniform" || r.op == "uniform-for-constant" || r.op == "restore-call" ||
       r.op == "restore-statement" || r.op == "remove-factor" || r.op == "remove-term") {
+    if (of_statement == "output" && (rebuilds_output(restored_terms(r, vertex)) ||
+                                     std::find(r.removed.begin(), r.removed.end(), "mix") != r.removed.end()))
+      return "output";  // the colour put together again, or a mix() taken out
+    if (of_statement == "output" && r.op == "add-factor" && r.reused && colour(r.added) == "object-colour")
+      return "output";  // objectColor multiplied into a term added after the product with it
     std::string c = colour(r.added);
     if (c.empty()) c = colour(r.removed);
     if (!c.empty()) return c;
@@ -371,6 +431,15 @@ std::string repair_term(const Repair& r, bool vertex) {
       // A term put back into, or taken out of, the final sum.
       const std::string t = first_term(r.op == "remove-term" ? r.removed : r.added);
       if (t == "ambient" || t == "diffuse" || t == "specular") return t;
+    }
+    if (!vertex && (r.op == "restore-statement" || r.op == "restore-call")) {
+      // FragPos put back beside the light's (or the camera's) position: the direction they make.
+      bool frag_pos = false;
+      for (const std::string& n : r.added) frag_pos = frag_pos || term_of_name(n) == "position";
+      for (const Token& t : tokenize(r.replacement)) {
+        const std::string term = t.kind == Token::ident ? term_of_name(t.text) : "";
+        if (frag_pos && (term == "light-direction" || term == "view-direction")) return term;
+      }
     }
     if ((r.op == "restore-statement" || r.op == "restore-call") && !r.added.empty() && !r.removed.empty()) {
       // One name swapped for another of one term (lightPos for lightDir): that term.

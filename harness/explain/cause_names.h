@@ -27,6 +27,9 @@ CauseName name_cause(const Mutant& m, bool quote_line = true);
 // The term of a repair of the student's shader (the mistake it undoes); `vertex`: the
 // stage it edits.
 std::string repair_term(const Repair& r, bool vertex);
+// The same, with a second term where one edit puts back the names of two (the first is
+// repair_term's unless the edit restores two terms' names equally: then theirs, in order).
+std::vector<std::string> repair_terms(const Repair& r, bool vertex);
 
 // The part of `before` that `after` lacks, as `before`'s own text (token-wise: for
 // "specularStrength * spec" -> "spec" it is "specularStrength", never "ularStrength");

@@ -182,6 +182,13 @@ Explanation Search::run() {
     if (t.failing == 0) {
       e.ran = e.found = e.verified = true;
       e.causes.push_back(cause_of(t));
+      // One edit that puts back the names of two terms: both named ("a; or b").
+      const std::vector<std::string> terms = repair_terms(t.repair, stages_[t.stage].vertex);
+      e.causes.back().term = terms.front();
+      for (size_t k = 1; k < terms.size(); ++k) {
+        e.also.push_back(e.causes.back());
+        e.also.back().term = terms[k];
+      }
       e.evidence = "your render matches the expected image (verified by rendering)";
       e.candidates = rendered_;
       return e;
@@ -399,6 +406,7 @@ Diagnostic explanation_note(const Explanation& e, const std::string& file) {
     message = std::string("likely causes (") + terms + "): two mistakes: " + c.phrase + ", and " + d.phrase +
               ", " + e.evidence;
   } else if (e.verified) {
+    for (const Cause& a : e.also) terms += "; or " + a.term;  // the terms of one edit
     message = "likely cause (" + terms + "): " + c.phrase + " " + e.evidence;
   } else {
     std::string phrases = c.phrase;

@@ -73,6 +73,7 @@ struct Explanation {
   std::vector<Cause> causes;  // found: the cause, and a second one when two edits were needed
   // Other mistakes that give the same image as causes[0] (a reversed view vector and a
   // missing specular term both just remove the highlight): named too, distinct terms.
+  // For a verified edit: the other term whose names the one edit puts back.
   std::vector<Cause> also;
   std::string evidence;    // the measurement
   int candidates = 0;      // rendered

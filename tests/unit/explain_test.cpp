@@ -127,6 +127,108 @@ TEST(Repairs, UnusedTermPutBackInTheStudentsNames) {
   EXPECT_EQ(repair_term(*rp, false), "specular");
 }
 
+// The reference's text with `from` written as `to` (the student's mistake).
+std::string mistake(const std::string& shader, const std::string& from, const std::string& to) {
+  std::string text = shipped(shader);
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The terms of the repair that gives back `fixed` (the reference, unless given), or {"none"}.
+std::vector<std::string> terms_of_fix(const std::string& shader, const std::string& student, bool vertex,
+                                      const std::string& fixed = "") {
+  ShaderView s(student), r(shipped(shader));
+  const auto rs = make_repairs(s, &r, 1000);
+  const Repair* rp = find_text(rs, fixed.empty() ? shipped(shader) : fixed);
+  return rp ? repair_terms(*rp, vertex) : std::vector<std::string>{"none"};
+}
+
+using Terms = std::vector<std::string>;
+
+// The naming conventions of docs/GRADING.md ("Which term a note names").
+TEST(RepairTerms, TheWayTheColourIsPutTogetherIsOutput) {
+  // A constant white (the lamp's shader), in Example 20 and in Example 23.
+  const std::string white20 = mistake("lighting_scene.frag", "lightColor * objectColor, 1.0", "1.0");
+  EXPECT_EQ(terms_of_fix("lighting_scene.frag", white20, false), Terms{"output"});
+  const std::string white23 = mistake("materials.frag", "ambient + diffuse + specular, 1.0", "1.0");
+  EXPECT_EQ(terms_of_fix("materials.frag", white23, false), Terms{"output"});
+  // A mix() of the two colours, taken out.
+  const std::string mixed =
+      mistake("lighting_scene.frag", "lightColor * objectColor", "mix(lightColor, objectColor, 0.5)");
+  EXPECT_EQ(terms_of_fix("lighting_scene.frag", mixed, false), Terms{"output"});
+  // The specular term added after the product with objectColor, in a statement of its own.
+  const std::string later = mistake("specular.frag", "vec3 result = (ambient + diffuse + specular) * objectColor;",
+                                    "vec3 result = (ambient + diffuse) * objectColor;\n    result += specular;");
+  const std::string fixed =
+      mistake("specular.frag", "vec3 result = (ambient + diffuse + specular) * objectColor;",
+              "vec3 result = (ambient + diffuse) * objectColor;\n    result += specular * objectColor;");
+  EXPECT_EQ(terms_of_fix("specular.frag", later, false, fixed), (Terms{"output", "object-colour"}));
+}
+
+TEST(RepairTerms, UnmixMakesAProductOrASum) {
+  const std::string student =
+      mistake("basic_lighting.frag", "(ambient + diffuse) * objectColor", "mix(ambient + diffuse, objectColor, 0.5)");
+  ShaderView s(student), r(shipped("basic_lighting.frag"));
+  const auto rs = make_repairs(s, &r, 1000);
+  // The product is also the reference's statement put back (the same text: one repair).
+  const Repair* product = find_text(rs, shipped("basic_lighting.frag"));
+  ASSERT_NE(product, nullptr);
+  EXPECT_EQ(repair_term(*product, false), "output");
+  const Repair* sum = find_text(
+      rs, mistake("basic_lighting.frag", "(ambient + diffuse) * objectColor", "(ambient + diffuse + objectColor)"));
+  ASSERT_NE(sum, nullptr);
+  EXPECT_EQ(sum->op, "unmix");
+  EXPECT_EQ(repair_term(*sum, false), "output");
+}
+
+TEST(RepairTerms, TheColourThatBelongs) {
+  // objectColor where lightColor belongs in the specular term: the light's colour.
+  EXPECT_EQ(terms_of_fix("specular.frag", mistake("specular.frag", "spec * lightColor", "spec * objectColor"), false),
+            Terms{"light-colour"});
+  // A misspelt or renamed uniform: the term of the one it should be.
+  auto renamed = [](const std::string& shader, const std::string& to) {
+    std::string text = shipped(shader);
+    for (size_t at = 0; (at = text.find("lightPos", at)) != std::string::npos; at += to.size()) text.replace(at, 8, to);
+    return text;
+  };
+  EXPECT_EQ(terms_of_fix("specular.frag", renamed("specular.frag", "lightpos"), false), Terms{"light-direction"});
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", renamed("basic_lighting.frag", "lightPosition"), false),
+            Terms{"light-direction"});
+  // The light's position used as its direction, in dot() and in reflect().
+  const std::string reflected = mistake("specular.frag", "reflect(-lightDir, norm)", "reflect(-lightPos, norm)");
+  EXPECT_EQ(terms_of_fix("specular.frag", reflected, false), Terms{"light-direction"});
+  const std::string dotted = mistake("basic_lighting.frag", "dot(norm, lightDir)", "dot(norm, normalize(lightPos))");
+  const std::string dot_fixed =
+      mistake("basic_lighting.frag", "dot(norm, lightDir)", "dot(norm, normalize(lightPos - FragPos))");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", dotted, false, dot_fixed), Terms{"light-direction"});
+}
+
+TEST(RepairTerms, TheVertexShadersNormalIsNormal) {
+  // The view matrix in the normal's statement: the matrices of the position, but the normal is wrong.
+  const std::string view_normal = mistake("materials.vert", "mat3(transpose(inverse(model)))", "mat3(view)");
+  EXPECT_EQ(terms_of_fix("materials.vert", view_normal, true), Terms{"normal"});
+  const std::string object_space =
+      mistake("materials.vert", "FragPos = vec3(model * vec4(aPos, 1.0));", "FragPos = aPos;");
+  EXPECT_EQ(terms_of_fix("materials.vert", object_space, true), Terms{"position"});
+}
+
+TEST(RepairTerms, OneEditPuttingBackTwoTermsNamesBoth) {
+  // The specular term and objectColor both missing from the sum: one edit puts both back.
+  const std::string both =
+      mistake("specular.frag", "(ambient + diffuse + specular) * objectColor", "ambient + diffuse");
+  EXPECT_EQ(terms_of_fix("specular.frag", both, false), (Terms{"specular", "object-colour"}));
+}
+
+TEST(CauseNames, SwappedColoursNameTheOneThatBelongs) {
+  const std::string ref = shipped("specular.frag");
+  for (const Mutant& m : make_mutants(ref))
+    if (m.op == "swap-uniform" && m.before == "lightColor" && m.after == "objectColor" &&
+        m.context.find("specular =") != std::string::npos)
+      EXPECT_EQ(name_cause(m).term, "light-colour") << m.context;
+}
+
 // Every mutant of every shipped shader (the mistakes the mutator models) is undone
 // by some repair of the mutated text: the repairs are the operators' inverses.
 TEST(Repairs, UndoEveryMutatorOperator) {
