@@ -189,6 +189,39 @@ bool Builder::is_vec3(const std::string& name) const {
   return in != s.inputs().end() && in->second == "vec3";
 }
 
+namespace {
+
+// Where the student's right-hand side differs from `whole` (the reference's, in the student's
+// names): the student's tokens [sf, sl] and what goes there (`mine`, "" for a deletion; the whole
+// right-hand side for an insertion, so the student sees where), with the reference's names it reads.
+bool differing_part(const Builder& b, const Statement& ss, const std::string& whole, size_t& sf, size_t& sl,
+                    std::string& mine, std::set<std::string>& names) {
+  const std::vector<Token> w = tokenize(whole);
+  const auto& t = b.s.tokens();
+  size_t p = 0, q = 0;
+  const size_t n = ss.rhs_last - ss.rhs_first + 1;
+  while (p < n && p < w.size() && t[ss.rhs_first + p].text == w[p].text) ++p;
+  while (q < n - p && q < w.size() - p && t[ss.rhs_last - q].text == w[w.size() - 1 - q].text) ++q;
+  if (p == n && p == w.size()) return false;  // equal
+  sf = ss.rhs_first, sl = ss.rhs_last, mine = whole;
+  if (p + q < n) {  // not an insertion: only the part that differs
+    sf += p, sl -= q;
+    mine = p + q < w.size() ? whole.substr(w[p].begin, w[w.size() - 1 - q].end - w[p].begin) : "";
+  }
+  names.clear();
+  const std::vector<Token> put = tokenize(mine);
+  for (size_t k = 0; k < put.size(); ++k) {
+    if (put[k].kind != Token::ident || (k > 0 && put[k - 1].text == ".")) continue;
+    const std::string path = k + 2 < put.size() && put[k + 1].text == "." ? put[k].text + "." + put[k + 2].text : "";
+    if (!path.empty() && b.s.uniforms().count(path)) names.insert(path);
+    else if (b.s.declared(put[k].text) && !(k + 1 < put.size() && put[k + 1].text == "("))
+      names.insert(b.reference_name(put[k].text));
+  }
+  return true;
+}
+
+}  // namespace
+
 // The student's statement, made the reference's where the two differ: the smallest
 // run of tokens that differs is replaced (an insertion or a deletion shows the whole
 // right-hand side, so the student sees where).
@@ -221,8 +254,18 @@ void restore_statements(Builder& b) {
       sf = gf, sl = gl;
     }
     std::string mine;  // empty: a deletion
-    if (rf <= rl && !in_student_names(*b.r, rf, rl, b.a, b.s, mine)) continue;
-    auto names = b.r->names_in(rf, rl), theirs = b.s.names_in(sf, sl);
+    std::set<std::string> names;
+    if (rf <= rl && in_student_names(*b.r, rf, rl, b.a, b.s, mine)) {
+      names = b.r->names_in(rf, rl);
+    } else if (rf <= rl) {
+      // The reference reads a local the student does not have (a one-line output has no
+      // `result`): its whole right-hand side with that local written out, against the student's.
+      std::string whole;
+      if (!in_student_names_inlined(*b.r, rs->rhs_first, rs->rhs_last, b.a, b.s, whole, names) ||
+          !differing_part(b, ss, whole, sf, sl, mine, names))
+        continue;
+    }
+    const auto theirs = b.s.names_in(sf, sl);
     std::vector<std::string> added, removed;
     for (const std::string& n : names)
       if (!theirs.count(n)) added.push_back(n);

@@ -281,4 +281,51 @@ bool in_student_names(const ShaderView& ref, size_t first, size_t last, const Al
   return true;
 }
 
+bool in_student_names_inlined(const ShaderView& ref, size_t first, size_t last, const Alignment& a,
+                              const ShaderView& student, std::string& out, std::set<std::string>& names, int depth) {
+  out.clear();
+  names.clear();
+  const auto& t = ref.tokens();
+  if (first > last || last >= t.size()) return false;
+  auto gap = [&](size_t k) { return k > first ? ref.text().substr(t[k - 1].end, t[k].begin - t[k - 1].end) : ""; };
+  size_t run = first;  // the first token of the run kept as it is
+  auto flush = [&](size_t end) {  // the run [run, end)
+    if (run >= end) return true;
+    std::string part;
+    if (!in_student_names(ref, run, end - 1, a, student, part)) return false;
+    out += gap(run) + part;
+    const auto n = ref.names_in(run, end - 1);
+    names.insert(n.begin(), n.end());
+    return true;
+  };
+  for (size_t k = first; k <= last; ++k) {
+    const std::string& w = t[k].text;
+    if (t[k].kind != Token::ident || (k > 0 && ref.is(k - 1, ".")) || ref.is(k + 1, "(") || !ref.locals().count(w) ||
+        a.to_student.count(w) || student.declared(w))
+      continue;
+    const Statement* def = nullptr;
+    int assigned = 0;
+    for (const Statement& s : ref.statements())
+      if (s.lhs == w) {
+        ++assigned;
+        if (!s.type.empty() && s.has_rhs()) def = &s;
+      }
+    std::string inner;
+    std::set<std::string> inner_names;
+    if (!def || assigned != 1 || depth <= 0 || !flush(k) ||
+        !in_student_names_inlined(ref, def->rhs_first, def->rhs_last, a, student, inner, inner_names, depth - 1))
+      return false;
+    // Bare where it stands alone (the whole text, an argument, a right-hand side), else in brackets.
+    auto alone = [&](size_t j, const char* a1, const char* a2, const char* a3) {
+      return j < t.size() && (ref.is(j, a1) || ref.is(j, a2) || ref.is(j, a3));
+    };
+    const bool bare = first == last || def->rhs_first == def->rhs_last ||
+                      (k > 0 && alone(k - 1, "(", ",", "=") && alone(k + 1, ")", ",", ";"));
+    out += gap(k) + (bare ? inner : "(" + inner + ")");
+    names.insert(inner_names.begin(), inner_names.end());
+    run = k + 1;
+  }
+  return flush(last + 1);
+}
+
 }  // namespace sc

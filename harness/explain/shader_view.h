@@ -88,4 +88,11 @@ Alignment align(const ShaderView& student, const ShaderView& reference);
 bool in_student_names(const ShaderView& ref, size_t first, size_t last, const Alignment& a,
                       const ShaderView& student, std::string& out);
 
+// The same, where a local of the reference's that the student does not have (a one-line
+// output has no `result`) is written out as its one definition, in brackets unless it is
+// the whole text; `names` gets the reference's names the text reads, the definitions' included.
+bool in_student_names_inlined(const ShaderView& ref, size_t first, size_t last, const Alignment& a,
+                              const ShaderView& student, std::string& out, std::set<std::string>& names,
+                              int depth = 2);
+
 }  // namespace sc
