@@ -362,6 +362,10 @@ std::vector<std::string> repair_terms(const Repair& r, bool vertex) {
   // Names of two terms put back by one edit: both mistakes, named together ("a; or b").
   std::vector<std::string> restored = restored_terms(r, vertex);
   if (restored.size() < 2 || !chapter_repair_term(r).empty()) return {one};
+  for (const std::string& n : r.removed) {  // a name of a third term taken out is what is wrong (halfwayDir)
+    const std::string t = term_of_name(n);
+    if (!t.empty() && std::find(restored.begin(), restored.end(), t) == restored.end()) return {one};
+  }
   if (restored.size() > 2) restored.resize(2);
   return restored;
 }
@@ -413,6 +417,8 @@ std::string repair_term(const Repair& r, bool vertex) {
   }
   if (r.op == "add-factor" || r.op == "other-uniform" || r.op == "uniform-for-constant" || r.op == "restore-call" ||
       r.op == "restore-statement" || r.op == "remove-factor" || r.op == "remove-term") {
+    if (first_term(r.removed) == "reflection" && first_term(r.added) != "reflection")
+      return "reflection";  // a halfway vector taken out where the reflection vector belongs
     if (of_statement == "output" && (rebuilds_output(restored_terms(r, vertex)) ||
                                      std::find(r.removed.begin(), r.removed.end(), "mix") != r.removed.end()))
       return "output";  // the colour put together again, or a mix() taken out
