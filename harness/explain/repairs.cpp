@@ -62,17 +62,17 @@ Builder::Builder(const ShaderView& student, const ShaderView* reference, size_t 
   if (r) a = align(s, *r);
 }
 
-void Builder::emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
+bool Builder::emit(const std::string& op, size_t begin, size_t end, const std::string& replacement,
                    std::vector<std::string> added, std::vector<std::string> removed) {
-  if (end < begin || end > s.text().size()) return;
-  emit_text(op, begin, end, replacement, s.text().substr(0, begin) + replacement + s.text().substr(end),
+  if (end < begin || end > s.text().size()) return false;
+  return emit_text(op, begin, end, replacement, s.text().substr(0, begin) + replacement + s.text().substr(end),
             std::move(added), std::move(removed), true);
 }
 
-void Builder::emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement,
+bool Builder::emit_text(const std::string& op, size_t begin, size_t end, const std::string& replacement,
                         std::string text, std::vector<std::string> added, std::vector<std::string> removed,
                         bool one_range) {
-  if (full() || text == s.text() || !seen_.insert(text).second) return;
+  if (full() || text == s.text() || !seen_.insert(text).second) return false;
   Repair rp;
   rp.op = op;
   rp.begin = begin, rp.end = end;
@@ -87,6 +87,7 @@ void Builder::emit_text(const std::string& op, size_t begin, size_t end, const s
   rp.inside = enclosing_call(s, begin);
   rp.one_range = one_range;
   out_.push_back(std::move(rp));
+  return true;
 }
 
 int Builder::statement_at(size_t i) const {
@@ -188,6 +189,39 @@ bool Builder::is_vec3(const std::string& name) const {
   return in != s.inputs().end() && in->second == "vec3";
 }
 
+namespace {
+
+// Where the student's right-hand side differs from `whole` (the reference's, in the student's
+// names): the student's tokens [sf, sl] and what goes there (`mine`, "" for a deletion; the whole
+// right-hand side for an insertion, so the student sees where), with the reference's names it reads.
+bool differing_part(const Builder& b, const Statement& ss, const std::string& whole, size_t& sf, size_t& sl,
+                    std::string& mine, std::set<std::string>& names) {
+  const std::vector<Token> w = tokenize(whole);
+  const auto& t = b.s.tokens();
+  size_t p = 0, q = 0;
+  const size_t n = ss.rhs_last - ss.rhs_first + 1;
+  while (p < n && p < w.size() && t[ss.rhs_first + p].text == w[p].text) ++p;
+  while (q < n - p && q < w.size() - p && t[ss.rhs_last - q].text == w[w.size() - 1 - q].text) ++q;
+  if (p == n && p == w.size()) return false;  // equal
+  sf = ss.rhs_first, sl = ss.rhs_last, mine = whole;
+  if (p + q < n) {  // not an insertion: only the part that differs
+    sf += p, sl -= q;
+    mine = p + q < w.size() ? whole.substr(w[p].begin, w[w.size() - 1 - q].end - w[p].begin) : "";
+  }
+  names.clear();
+  const std::vector<Token> put = tokenize(mine);
+  for (size_t k = 0; k < put.size(); ++k) {
+    if (put[k].kind != Token::ident || (k > 0 && put[k - 1].text == ".")) continue;
+    const std::string path = k + 2 < put.size() && put[k + 1].text == "." ? put[k].text + "." + put[k + 2].text : "";
+    if (!path.empty() && b.s.uniforms().count(path)) names.insert(path);
+    else if (b.s.declared(put[k].text) && !(k + 1 < put.size() && put[k + 1].text == "("))
+      names.insert(b.reference_name(put[k].text));
+  }
+  return true;
+}
+
+}  // namespace
+
 // The student's statement, made the reference's where the two differ: the smallest
 // run of tokens that differs is replaced (an insertion or a deletion shows the whole
 // right-hand side, so the student sees where).
@@ -220,13 +254,29 @@ void restore_statements(Builder& b) {
       sf = gf, sl = gl;
     }
     std::string mine;  // empty: a deletion
-    if (rf <= rl && !in_student_names(*b.r, rf, rl, b.a, b.s, mine)) continue;
-    auto names = b.r->names_in(rf, rl), theirs = b.s.names_in(sf, sl);
+    std::set<std::string> names;
+    if (rf <= rl && in_student_names(*b.r, rf, rl, b.a, b.s, mine)) {
+      names = b.r->names_in(rf, rl);
+    } else if (rf <= rl) {
+      // The reference reads a local the student does not have (a one-line output has no
+      // `result`): its whole right-hand side with that local written out, against the student's.
+      std::string whole;
+      if (!in_student_names_inlined(*b.r, rs->rhs_first, rs->rhs_last, b.a, b.s, whole, names) ||
+          !differing_part(b, ss, whole, sf, sl, mine, names))
+        continue;
+    }
+    const auto theirs = b.s.names_in(sf, sl);
     std::vector<std::string> added, removed;
     for (const std::string& n : names)
       if (!theirs.count(n)) added.push_back(n);
     for (const std::string& n : theirs)
       if (!names.count(b.reference_name(n))) removed.push_back(n);
+    // A mix() taken out is how the colour was put together (names_in leaves calls out).
+    for (size_t k = sf; k + 1 <= sl; ++k)
+      if (b.s.is(k, "mix") && b.s.is(k + 1, "(") && mine.find("mix(") == std::string::npos) {
+        removed.push_back("mix");
+        break;
+      }
     b.emit_tokens("restore-statement", sf, sl, mine, added, removed);
   }
 }
@@ -310,8 +360,8 @@ void restore_layouts(Builder& b) {
 }
 
 // A uniform the reference does not declare, renamed everywhere to the one it most
-// likely means (`lightcolor` for lightColor, `material.shinines`): the case binds
-// the reference's names, so the misspelt one stays zero.
+// likely means (`lightcolor` for lightColor, `material.shinines`, `lightPosition` for
+// lightPos): the case binds the reference's names, so the misspelt one stays zero.
 void restore_names(Builder& b) {
   if (!b.r) return;
   for (const auto& [name, type] : b.s.uniforms()) {
@@ -323,7 +373,17 @@ void restore_names(Builder& b) {
       const size_t d = lower(rn) == lower(name) ? 0 : edit_distance(lower(name), lower(rn));
       if (d < dist) dist = d, best = rn;
     }
-    if (best.empty()) continue;
+    if (best.empty()) {  // a longer or shorter name for the one uniform it can mean: lightPosition for lightPos
+      int found = 0;
+      for (const auto& [rn, rt] : b.r->uniforms()) {
+        const std::string x = lower(name), y = lower(rn);
+        const std::string& shorter = x.size() < y.size() ? x : y;
+        const std::string& longer = x.size() < y.size() ? y : x;
+        if (rt == type && !b.s.uniforms().count(rn) && shorter.size() >= 5 && longer.rfind(shorter, 0) == 0)
+          ++found, best = rn;
+      }
+      if (found != 1) continue;
+    }
     // The last part of the path is what differs (the member, or the whole name).
     const size_t dot = name.rfind('.'), rdot = best.rfind('.');
     const std::string from = name.substr(dot == std::string::npos ? 0 : dot + 1);
@@ -455,7 +515,7 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
   using namespace repair;
   for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names,
                   inverse_mutants, add_calls, add_terms, use_unused_locals, add_factors, regroup, operators,
-                  matrix_orders, insert_statements, restore_calls, uniform_for_constant, removals})
+                  matrix_orders, insert_statements, restore_calls, uniform_for_constant, unmix, removals})
     op(b);
   std::vector<Repair> out = b.take();
   std::map<std::string, int> ref;
