@@ -225,8 +225,9 @@ TEST(CauseNames, SwappedColoursNameTheOneThatBelongs) {
   const std::string ref = shipped("specular.frag");
   for (const Mutant& m : make_mutants(ref))
     if (m.op == "swap-uniform" && m.before == "lightColor" && m.after == "objectColor" &&
-        m.context.find("specular =") != std::string::npos)
+        m.context.find("specular =") != std::string::npos) {
       EXPECT_EQ(name_cause(m).term, "light-colour") << m.context;
+    }
 }
 
 // Every mutant of every shipped shader (the mistakes the mutator models) is undone
