@@ -156,7 +156,13 @@ json fix_actions(const Document& doc, const json& diagnostics, Encoding e) {
       auto args = call_arguments(t, at);
       if (args.size() != 2) continue;
       const std::string l = source(doc.text, t, args[0]);
-      const std::string neg = simple_operand(t, args[0]) ? "-" + l : "-(" + l + ")";
+      std::string neg = simple_operand(t, args[0]) ? "-" + l : "-(" + l + ")";
+      // A direction already negated in place (reflect(-sunDir, n)): the fix, as the
+      // rule's message says, is to take the minus away, not to add a second one.
+      const std::pair<size_t, size_t> after_minus{args[0].first + 1, args[0].second};
+      if (t[args[0].first].text == "-" && after_minus.first <= after_minus.second &&
+          simple_operand(t, after_minus))
+        neg = source(doc.text, t, after_minus);
       out.push_back(action(doc, d, "Negate the light direction: reflect(" + neg + ", ...)",
                            {{t[args[0].first].begin, t[args[0].second].end, neg}}, true, e));
     } else if (rule == rule_id::kNormalMatrix && name == "mat3") {

@@ -156,7 +156,7 @@ TEST(LspCodeActions, MechanicalFixes) {
   const std::string text =
       "#version 330 core\nvoid main() {\n  float s = pow(dot(v, r), 32.0);\n  vec3 d = reflect(normalize(l - p), n);\n"
       "  vec3 n2 = mat3(model) * aNormal;\n  vec4 c = texture2D(t, uv);\n  float c2 = max(dot(n, lightPos - FragPos), 0.0);\n  vec3 l2 = lightPos - FragPos;\n"
-      "  float c3 = dot(n, l2);\n}\n";
+      "  float c3 = dot(n, l2);\n  vec3 r2 = reflect(-sunDir, n);\n}\n";
   const Document& d = docs.open("file:///w/a.frag", "glsl", 1, text);
   auto diag = [](const char* code, int line, int ch) {
     return nlohmann::json{{"source", "shadercheck"}, {"code", code},
@@ -166,14 +166,14 @@ TEST(LspCodeActions, MechanicalFixes) {
                                              diag("normal-matrix", 4, 12), diag("deprecated-builtin", 5, 11),
                                              diag("float-equality", 2, 2), diag("pow-unclamped-base", 2, 0),
                                              diag("unnormalized-direction", 6, 24), diag("unnormalized-direction", 6, 2),
-                                             diag("unnormalized-direction", 8, 20)});
+                                             diag("unnormalized-direction", 8, 20), diag("reflect-light-direction", 9, 12)});
   nlohmann::json acts = fix_actions(d, ds, Encoding::utf16);
   std::vector<std::string> edits;
   for (const auto& a : acts) edits.push_back(a["edit"]["changes"]["file:///w/a.frag"][0]["newText"]);
   EXPECT_EQ(edits, (std::vector<std::string>{"max(dot(v, r), 0.0)", "clamp(dot(v, r), 0.0, 1.0)",
                                              "-normalize(l - p)", "transpose(inverse(model))", "texture",
                                              "normalize(lightPos - FragPos)", "normalize(lightPos - FragPos)",
-                                             "normalize(l2)"}));
+                                             "normalize(l2)", "sunDir"}));
   EXPECT_TRUE(acts[6]["isPreferred"]);   // where 'l2' is set
   EXPECT_FALSE(acts[7]["isPreferred"]);  // at its use
   EXPECT_EQ(acts[0]["edit"]["changes"]["file:///w/a.frag"][0]["range"]["start"]["character"], 16);

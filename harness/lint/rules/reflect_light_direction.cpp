@@ -181,8 +181,8 @@ class ReflectLightDirection : public Rule {
   const char* id() const override { return rule_id::kReflectLightDirection; }
   Severity default_severity() const override { return Severity::note; }
   const char* doc() const override {
-    return "reflect() given the direction from the fragment to a light (uniform point minus the fragment's position) "
-           "without negating it";
+    return "reflect() given a direction that points from the shaded point to a light (a uniform point minus the "
+           "position, or a negated uniform direction) where it expects one towards the surface";
   }
   const char* help() const override {
     return "reflect(I, N) expects I to point from the light to the fragment. lightDir = normalize(lightPos - "
