@@ -479,4 +479,23 @@ std::string repair_term(const Repair& r, bool vertex) {
   return of_statement;
 }
 
+// The phrase of cause_names.h: the edit, its place and the places of its copies.
+std::string edit_phrase(const std::string& original, const Repair& r, const std::string& place) {
+  const std::string here = original.substr(r.begin, r.end - r.begin);
+  std::string where = place;
+  if (!r.copies.empty()) {  // the same edit made in each copy of the statement
+    where += " and on line";
+    if (r.copies.size() > 1) where += "s";
+    for (size_t k = 0; k < r.copies.size(); ++k) {
+      where += k == 0 ? " " : k + 1 == r.copies.size() ? " and " : ", ";
+      where += std::to_string(1 + std::count(original.begin(), original.begin() + static_cast<long>(r.copies[k]), '\n'));
+    }
+  }
+  if (r.op == "insert-statement") return code_quote(r.replacement) + " is missing " + where + "; with it";
+  if (r.replacement.empty()) return code_quote(here) + " " + where + " is one too many; without it";
+  if (!r.one_range && r.copies.empty())
+    return code_quote(here) + " " + where + "; with " + code_quote(r.replacement) + " (everywhere)";
+  return code_quote(here) + " " + where + "; with " + code_quote(r.replacement);
+}
+
 }  // namespace sc

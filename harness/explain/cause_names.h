@@ -39,4 +39,8 @@ std::string removed_part(const std::string& before, const std::string& after);
 // `text` in backquotes, on one line.
 std::string code_quote(const std::string& text);
 
+// "`0.8` here; with `0.1`": what a repair of `original` changes, `place` being "here" or
+// "at 31:19" (and the lines of the statement's copies the same edit is made in).
+std::string edit_phrase(const std::string& original, const Repair& r, const std::string& place);
+
 }  // namespace sc

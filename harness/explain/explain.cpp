@@ -52,7 +52,6 @@ class Search {
   bool draw(const std::string* vertex_text, const std::string* fragment_text, Image& out);
   // Failing pixels against the expected image (0: it passes; -1: not comparable), and the RMSE.
   long failing(const Image& img, double& rmse) const;
-  std::string text_of(size_t s, const Tried* edit) const;
   bool render_edits(const Tried* a, const Tried* b, long& fails, double& rmse);
 
   Cause cause_of(const Tried& t) const;
@@ -65,6 +64,7 @@ class Search {
   bool have_ref_ = false;
   const Image* expected_ = nullptr;
   int rendered_ = 0;
+  int max_candidates_ = 0;  // for these shaders (explain_candidates)
 };
 
 bool Search::draw(const std::string* vtext, const std::string* ftext, Image& out) {
@@ -89,10 +89,6 @@ long Search::failing(const Image& img, double& rmse) const {
   return std::max(1L, m.comparison.metrics.failing_pixels);
 }
 
-std::string Search::text_of(size_t s, const Tried* edit) const {
-  return edit && edit->stage == s ? edit->repair.text : stages_[s].student->text;
-}
-
 bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& rmse) {
   std::string texts[2];
   for (size_t s = 0; s < stages_.size(); ++s) {
@@ -110,15 +106,6 @@ bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& r
   if (!draw(vt, ft, img)) return fails = -1, true;
   fails = failing(img, rmse);
   return true;
-}
-
-// "`0.8` here; with `0.1`": what the edit changes, `where` being "here" or "at 31:19".
-std::string edit_phrase(const std::string& original, const Repair& r, const std::string& where) {
-  const std::string here = original.substr(r.begin, r.end - r.begin);
-  if (r.op == "insert-statement") return code_quote(r.replacement) + " is missing " + where + "; with it";
-  if (r.replacement.empty()) return code_quote(here) + " " + where + " is one too many; without it";
-  if (!r.one_range) return code_quote(here) + " " + where + "; with " + code_quote(r.replacement) + " (everywhere)";
-  return code_quote(here) + " " + where + "; with " + code_quote(r.replacement);
 }
 
 Cause Search::cause_of(const Tried& t) const {
@@ -155,12 +142,15 @@ Explanation Search::run() {
   }
   expected_ = in.expected ? in.expected : have_ref_ ? &ref_ : nullptr;
   if (!expected_) return e;
+  size_t tokens = 0;  // of the largest stage the student wrote: what each candidate compiles
+  for (const Stage& st : stages_) tokens = std::max(tokens, st.view->tokens().size());
+  max_candidates_ = explain_candidates(in.max_candidates, tokens);
   double base_rmse = 0;
   const long base = failing(*in.theirs, base_rmse);
   if (base <= 0) return e;
 
   // 1. One edit of the student's file, every stage in turn.
-  const int repair_limit = in.max_candidates / 2;
+  const int repair_limit = max_candidates_ / 2;
   std::vector<std::vector<Repair>> per_stage;
   for (const Stage& st : stages_)
     per_stage.push_back(make_repairs(*st.view, st.reference.get(), static_cast<size_t>(repair_limit)));
@@ -329,7 +319,7 @@ bool Search::explain_by_mutants(Explanation& e, std::string& closest) {
   ms.reference_render = &ref_;
   ms.theirs = in_.theirs;
   for (const Stage& st : stages_) (st.vertex ? ms.vertex : ms.fragment) = true;
-  ms.limit = in_.max_candidates - rendered_;
+  ms.limit = max_candidates_ - rendered_;
   int n = 0;
   std::vector<MutantFit> fits = fit_reference_mutants(renderer_, ms, n);
   rendered_ += n;

@@ -28,15 +28,26 @@
 
 namespace sc {
 
-// Rendered candidates per explanation, all kinds together.
+// Rendered candidates per explanation, all kinds together, for the lab's shaders.
 inline constexpr int kExplainCandidates = 300;
 
-// The time limit of a job that explains a failing case: 6x the case's, at least 60 s; a
-// safety net, the candidate count bounds the work. Not enough for a multiple-lights
-// submission that no single edit or pair repairs: its 300 candidates compile that large
-// shader at ~0.6 s each with Mesa's shader cache cold (docs/GRADING.md).
+// Each candidate is a compile of the edited shader: on llvmpipe with Mesa's shader cache
+// cold, about 0.1 s plus 0.5 ms per token (measured: materials.frag, 200 tokens, 0.17 s a
+// candidate; multiple_lights.frag, 871 tokens, 0.58 s). So a larger shader gets fewer
+// candidates, by its token count alone (deterministic, whatever the load): `max_candidates`
+// up to 200 tokens, then as many as cost the same (112 for multiple_lights.frag, about a
+// minute with a cold cache).
+inline int explain_candidates(int max_candidates, size_t tokens) {
+  const double scaled = static_cast<double>(max_candidates) * 400.0 / (static_cast<double>(tokens) + 200.0);
+  return scaled < max_candidates ? static_cast<int>(scaled) : max_candidates;
+}
+
+// The time limit of a job that explains a failing case: 6x the case's, at least 300 s.
+// A safety net against a broken renderer, never reached by the work the candidate count
+// allows (about a minute of compiles at most, five times that at a load of 5): an
+// explanation cut by time would depend on the machine's load.
 inline double explain_time_limit_s(double case_timeout_s) {
-  return case_timeout_s * 6 > 60.0 ? case_timeout_s * 6 : 60.0;
+  return case_timeout_s * 6 > 300.0 ? case_timeout_s * 6 : 300.0;
 }
 
 // One stage the student wrote: the name they know it by, and its text.

@@ -79,4 +79,9 @@ void uniform_for_constant(Builder& b);
 void unmix(Builder& b);             // mix(a, b, t) made a product or a sum
 void removals(Builder& b);          // a term, factor, call, minus or divisor too many
 
+// Each edit inside a statement that has identical copies (the multiple-lights program's
+// light functions share their lines, and so do a student's mistakes copied with them)
+// is also offered made in every copy, right after itself.
+std::vector<Repair> with_copies(const ShaderView& s, std::vector<Repair> repairs);
+
 }  // namespace sc::repair

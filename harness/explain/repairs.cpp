@@ -517,7 +517,7 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
                   inverse_mutants, add_calls, add_terms, use_unused_locals, add_factors, regroup, operators,
                   matrix_orders, insert_statements, restore_calls, uniform_for_constant, unmix, removals})
     op(b);
-  std::vector<Repair> out = b.take();
+  std::vector<Repair> out = with_copies(student, b.take());
   std::map<std::string, int> ref;
   int before = 0;
   if (reference) {

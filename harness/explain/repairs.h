@@ -35,6 +35,9 @@ struct Repair {
   std::vector<std::string> added, removed;
   std::string inside;  // the call the edit sits in: "pow-exponent", "reflect", "dot", "normalize", ... or ""
   bool one_range = true;  // false: `text` changes more than [begin, end) (a name renamed everywhere)
+  // Where the same edit is also made: the start of each identical copy of the statement
+  // (a mistake written once and copied into every light function).
+  std::vector<size_t> copies;
   bool reused = false;  // add-factor: the colour is one the student's shader already multiplies in elsewhere
   int size = 0;     // tokens taken out plus tokens put in: a student's slip is a small edit
   int closer = 0;   // change of the token distance to the reference (< 0: the edit brings it nearer)

@@ -1,6 +1,7 @@
 // The repair operators that need only the student's own code (a reference, when
 // known, prunes them: a factor the reference's statement also has is not taken out).
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "accuracy/mutator.h"
@@ -370,6 +371,76 @@ void removals(Builder& b) {
     if (unary && b.primary_starting(i + 1, last)) b.emit_tokens("remove-negation", i, i, "", {}, {"-"});
     if (b.s.is(i, "/") && b.primary_starting(i + 1, last)) b.emit_tokens("remove-divisor", i, last, "", {}, {});
   }
+}
+
+}  // namespace sc::repair
+
+namespace sc::repair {
+namespace {
+
+// A statement's tokens as one key: copies match token for token, whatever their spacing.
+std::string statement_key(const ShaderView& s, const Statement& st) {
+  std::string key;
+  for (size_t k = st.first; k <= st.last; ++k) key += s.tokens()[k].text + '\x1f';
+  return key;
+}
+
+// The token at whose start `offset` lies (an insertion's place), or tokens().size().
+size_t token_starting_at(const ShaderView& s, size_t offset) {
+  const auto& t = s.tokens();
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k].begin == offset) return k;
+  return t.size();
+}
+
+size_t token_ending_at(const ShaderView& s, size_t offset) {
+  const auto& t = s.tokens();
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k].end == offset) return k;
+  return t.size();
+}
+
+}  // namespace
+
+std::vector<Repair> with_copies(const ShaderView& s, std::vector<Repair> repairs) {
+  const auto& st = s.statements();
+  const auto& t = s.tokens();
+  std::map<std::string, std::vector<size_t>> alike;  // statement key -> the statements so written
+  for (size_t k = 0; k < st.size(); ++k) alike[statement_key(s, st[k])].push_back(k);
+  std::set<std::string> seen;
+  for (const Repair& r : repairs) seen.insert(r.text);
+  std::vector<Repair> out;
+  out.reserve(repairs.size());
+  for (Repair& r : repairs) {
+    out.push_back(r);
+    if (!r.one_range) continue;
+    // The edit's tokens inside its statement: [first, last], or an insertion before `first`.
+    const size_t first = token_starting_at(s, r.begin);
+    const bool insertion = r.begin == r.end;
+    const size_t last = insertion ? first : token_ending_at(s, r.end);
+    if (first >= t.size() || last >= t.size() || last < first) continue;
+    size_t home = st.size();
+    for (size_t k = 0; k < st.size(); ++k)
+      if (st[k].first <= first && last <= st[k].last) home = k;
+    if (home == st.size()) continue;
+    const std::vector<size_t>& copies = alike[statement_key(s, st[home])];
+    if (copies.size() < 2) continue;
+    Repair every = r;
+    every.one_range = false;
+    every.text.clear();
+    size_t from = 0;
+    for (size_t c : copies) {  // in source order: statements do not overlap
+      const size_t f = st[c].first + (first - st[home].first);
+      const size_t b = t[f].begin;
+      const size_t e = insertion ? b : t[st[c].first + (last - st[home].first)].end;
+      every.text += s.text().substr(from, b - from) + r.replacement;
+      from = e;
+      if (c != home) every.copies.push_back(b);
+    }
+    every.text += s.text().substr(from);
+    if (seen.insert(every.text).second) out.push_back(std::move(every));
+  }
+  return out;
 }
 
 }  // namespace sc::repair

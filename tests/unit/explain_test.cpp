@@ -230,6 +230,43 @@ TEST(CauseNames, SwappedColoursNameTheOneThatBelongs) {
     }
 }
 
+// A mistake copied into all three light functions (the multiple-lights program shares
+// their lines): one repair makes the same edit in every copy, right after the edit of
+// the first copy alone, and gives back the reference.
+TEST(Repairs, MistakeCopiedIntoEveryLightFunctionIsUndoneEverywhere) {
+  const std::string ref_text = shipped("multiple_lights.frag");
+  std::string student = ref_text;
+  const std::string right = "light.diffuse * diff * vec3(texture(material.diffuse";
+  const std::string wrong = "light.diffuse * diff * vec3(texture(material.specular";
+  int copies = 0;
+  for (size_t at = student.find(right); at != std::string::npos; at = student.find(right, at + 1), ++copies)
+    student.replace(at, right.size(), wrong);
+  ASSERT_EQ(copies, 3);
+  ShaderView s(student), r(ref_text);
+  const std::vector<Repair> repairs = make_repairs(s, &r, 150);
+  size_t every = repairs.size();
+  for (size_t k = 0; k < repairs.size() && every == repairs.size(); ++k)
+    if (repairs[k].text == ref_text) every = k;
+  ASSERT_LT(every, 4u);  // among the first repairs: the member name put back
+  ASSERT_GE(every, 1u);
+  const Repair& fix = repairs[every];
+  const Repair& first_copy = repairs[every - 1];  // the same edit, of line 89 alone
+  EXPECT_TRUE(first_copy.copies.empty());
+  EXPECT_EQ(first_copy.begin, fix.begin);
+  EXPECT_EQ(first_copy.replacement, fix.replacement);
+  EXPECT_FALSE(fix.one_range);
+  ASSERT_EQ(fix.copies.size(), 2u);
+  EXPECT_EQ(s.text().substr(fix.begin, fix.end - fix.begin), "specular");
+  EXPECT_EQ(s.line_of(fix.begin), 89);
+  EXPECT_EQ(s.line_of(fix.copies[0]), 107);
+  EXPECT_EQ(s.line_of(fix.copies[1]), 132);
+  EXPECT_EQ(edit_phrase(student, fix, "here"),
+            "`specular` here and on lines 107 and 132; with `diffuse`");
+  // A statement with no copy gets no second repair.
+  for (const Repair& x : make_repairs(ShaderView(mistake("specular.frag", "0.1", "0.8")), nullptr, 150))
+    EXPECT_TRUE(x.copies.empty()) << x.op;
+}
+
 // Every mutant of every shipped shader (the mistakes the mutator models) is undone
 // by some repair of the mutated text: the repairs are the operators' inverses.
 TEST(Repairs, UndoEveryMutatorOperator) {
