@@ -114,8 +114,13 @@ std::vector<JobOutcome> run_variant_jobs(const std::vector<CaseSpec>& specs, con
   for (const CaseSpec& s : specs) allow_case_inputs(s, setup.sandbox);
   for (const Variant& v : variants) {
     CaseSpec files;
-    for (const auto& [from, to] : v.replace) files.objects.push_back(ObjectSpec{"", {to, "", {}, {}}, {}, {}});
-    files.objects.push_back(ObjectSpec{"", {v.vertex_override, v.fragment_override, {}, {}}, {}, {}});
+    auto object_of = [](const std::string& vertex, const std::string& fragment) {
+      ObjectSpec o;
+      o.shaders = {vertex, fragment, {}, {}};
+      return o;
+    };
+    for (const auto& [from, to] : v.replace) files.objects.push_back(object_of(to, ""));
+    files.objects.push_back(object_of(v.vertex_override, v.fragment_override));
     allow_case_inputs(files, setup.sandbox);
   }
   if (options.golden_from_reference) setup.sandbox.write_paths.push_back(fs::temp_directory_path().string());

@@ -382,7 +382,7 @@ class Reader : public YamlReader {
     }
     if (YAML::Node n = root["tolerance"]) tolerance(n, c.tolerance);
     if (YAML::Node n = root["expect"]) expectation(n, c.expect);
-    if (YAML::Node n = root["requires"]) requirements(n, c.requires);
+    if (YAML::Node n = root["requires"]) requirements(n, c.required);
   }
 
   // expect: fail | pass | {verdict: fail, on: "softpipe", reason: "..."}

@@ -131,7 +131,7 @@ struct CaseSpec {
   std::vector<AlternateGolden> alternates;  // the case passes if any applicable golden passes
   Tolerance tolerance;
   Expectation expect;
-  std::vector<Requirement> requires;
+  std::vector<Requirement> required;  // the `requires:` key
 };
 
 }  // namespace sc

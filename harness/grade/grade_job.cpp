@@ -50,7 +50,7 @@ void describe_difference(const Image& theirs, const Image& want, const CaseSpec&
   if (theirs.width != want.width || theirs.height != want.height || theirs.channels < 3 || want.channels < 3) return;
   const double limit = spec.tolerance.threshold;
   long n = 0, shape = 0;
-  double delta = 0, hue = 0;
+  double delta = 0;
   int x0 = theirs.width, y0 = theirs.height, x1 = -1, y1 = -1;
   auto is_clear = [&](const Image& img, int x, int y) {
     for (int c = 0; c < 3; ++c)
@@ -71,7 +71,6 @@ void describe_difference(const Image& theirs, const Image& want, const CaseSpec&
       if (is_clear(theirs, x, y) != is_clear(want, x, y)) ++shape;
       double lum = 0.2126 * d[0] + 0.7152 * d[1] + 0.0722 * d[2];
       delta += lum;
-      hue += std::fabs(d[0] - lum) + std::fabs(d[1] - lum) + std::fabs(d[2] - lum);
       x0 = std::min(x0, x);
       y0 = std::min(y0, y);
       x1 = std::max(x1, x);

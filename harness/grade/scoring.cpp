@@ -152,6 +152,15 @@ CaseScore score_without_hint(const GradedCase& gc, const CaseResult& r, double t
                        : "error";
       s.reason = r.message;
       return s;
+    case Verdict::xfail:
+    case Verdict::xpass:
+    case Verdict::unsupported:
+    case Verdict::interrupted:
+      // Not what a graded case ends with (grade sets no `expect:` and finishes or resumes
+      // every case), but should one come back it is named and earns nothing.
+      s.category = verdict_name(r.verdict);
+      s.reason = r.message.empty() ? verdict_info(r.verdict).meaning : r.message;
+      return s;
   }
   return s;
 }

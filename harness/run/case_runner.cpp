@@ -41,7 +41,7 @@ void apply_expectation(const CaseSpec& spec, const std::string& fingerprint, Cas
 }
 
 bool check_requirements(const CaseSpec& spec, const RendererFacts& facts, CaseResult& r) {
-  for (const Requirement& req : spec.requires) {
+  for (const Requirement& req : spec.required) {
     std::string why;
     if (requirement_met(req.text, facts, why)) continue;
     r.verdict = Verdict::unsupported;

@@ -14,6 +14,15 @@ namespace fs = std::filesystem;
 namespace sc {
 namespace {
 
+// A runner's options by mode and its two paths (the other members at their defaults).
+RunOptions options(RunMode mode, const std::string& out_dir, const std::string& render_output) {
+  RunOptions o;
+  o.mode = mode;
+  o.out_dir = out_dir;
+  o.render_output = render_output;
+  return o;
+}
+
 class FakeRenderer : public Renderer {
  public:
   ProgramBuild next_build;
@@ -95,7 +104,7 @@ class CaseRunnerTest : public ::testing::Test {
 };
 
 TEST_F(CaseRunnerTest, PassesAgainstItsOwnBlessedGoldenAndBlessWritesOnlyWhenNeeded) {
-  CaseRunner bless(fake, {RunMode::bless, "", ""});
+  CaseRunner bless(fake, options(RunMode::bless, "", ""));
   CaseResult b1 = bless.run(spec);
   EXPECT_EQ(b1.verdict, Verdict::pass) << b1.message;
   ASSERT_EQ(b1.written.size(), 1u);
@@ -103,7 +112,7 @@ TEST_F(CaseRunnerTest, PassesAgainstItsOwnBlessedGoldenAndBlessWritesOnlyWhenNee
   CaseResult b2 = bless.run(spec);
   EXPECT_TRUE(b2.written.empty()) << "an unchanged render must not rewrite the golden";
 
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::pass) << r.message;
   EXPECT_TRUE(r.metrics.present);
@@ -116,7 +125,7 @@ TEST_F(CaseRunnerTest, PassesAgainstItsOwnBlessedGoldenAndBlessWritesOnlyWhenNee
 }
 
 TEST_F(CaseRunnerTest, CheckNeverWritesGoldensAndMissingGoldenIsAnErrorAtItsLine) {
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::error);
   EXPECT_FALSE(fs::exists(spec.golden));
@@ -129,7 +138,7 @@ TEST_F(CaseRunnerTest, CheckNeverWritesGoldensAndMissingGoldenIsAnErrorAtItsLine
 TEST_F(CaseRunnerTest, CompileAndLinkErrorsGetTheirVerdictsAndDiagnostics) {
   fake.next_build.status = ProgramBuild::Status::compile_error;
   fake.next_build.diagnostics = {make_error(spec.objects[0].shaders.fragment, 3, 5, "compile", "bad")};
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::compile_error);
   ASSERT_EQ(r.diagnostics.size(), 1u);
@@ -144,7 +153,7 @@ TEST_F(CaseRunnerTest, CompileAndLinkErrorsGetTheirVerdictsAndDiagnostics) {
 TEST_F(CaseRunnerTest, EveryActiveUniformIsSetEachCaseSoNothingLeaks) {
   std::string why;
   ASSERT_TRUE(write_image(spec.golden, fake.image, why)) << why;
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   UniformValue v;
   v.name = "strength";
   v.values = {0.75};
@@ -171,7 +180,7 @@ TEST_F(CaseRunnerTest, UniformThatDoesNotFitIsAnErrorVerdict) {
   v.pos = {4, 16};
   v.key_path = "uniforms.objectColor";
   spec.objects[0].uniforms = {v};
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::error);
   bool located = false;
@@ -182,14 +191,14 @@ TEST_F(CaseRunnerTest, UniformThatDoesNotFitIsAnErrorVerdict) {
 
 TEST_F(CaseRunnerTest, RenderFailureIsAnError) {
   fake.fail_render = true;
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::error);
   EXPECT_NE(r.message.find("out of memory"), std::string::npos);
 }
 
 TEST_F(CaseRunnerTest, BlessRefusesNonFiniteAndBlankRenders) {
-  CaseRunner bless(fake, {RunMode::bless, "", ""});
+  CaseRunner bless(fake, options(RunMode::bless, "", ""));
   fake.image.at(3, 3, 1) = std::nanf("");
   EXPECT_EQ(bless.run(spec).verdict, Verdict::nonfinite);
   fake.image = Image(16, 16, 4, 0.2f);
@@ -201,7 +210,7 @@ TEST_F(CaseRunnerTest, OutDirGetsTheRenderAndADiffOnlyOnFailure) {
   std::string why;
   ASSERT_TRUE(write_image(spec.golden, fake.image, why));
   fs::path out = dir / "out";
-  CaseRunner check(fake, {RunMode::check, out.string(), ""});
+  CaseRunner check(fake, options(RunMode::check, out.string(), ""));
   CaseResult ok = check.run(spec);
   EXPECT_TRUE(fs::exists(out / "c.png"));
   EXPECT_FALSE(fs::exists(out / "c.diff.png"));
@@ -215,7 +224,7 @@ TEST_F(CaseRunnerTest, OutDirCopiesTheGoldenBesideAFailureUnderTheGivenStem) {
   std::string why;
   ASSERT_TRUE(write_image(spec.golden, gradient(16, 16, 0.4f), why));
   fs::path out = dir / "out";
-  CaseRunner check(fake, {RunMode::check, out.string(), ""});
+  CaseRunner check(fake, options(RunMode::check, out.string(), ""));
   CaseResult bad = check.run(spec, "cases_a__c");
   EXPECT_EQ(bad.verdict, Verdict::fail);
   for (const char* f : {"cases_a__c.png", "cases_a__c.golden.png", "cases_a__c.diff.png"})
@@ -229,7 +238,7 @@ TEST_F(CaseRunnerTest, ExpectFailTurnsAFailureIntoXfailAndAPassIntoXpass) {
   spec.expect.fail = true;
   spec.expect.reason = "llvmpipe bug 1234";
   spec.expect.pos = {4, 9};
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   CaseResult passed = check.run(spec);
   EXPECT_EQ(passed.verdict, Verdict::xpass);
   ASSERT_FALSE(passed.diagnostics.empty());
@@ -248,10 +257,10 @@ TEST_F(CaseRunnerTest, ExpectFailTurnsAFailureIntoXfailAndAPassIntoXpass) {
 TEST_F(CaseRunnerTest, MissingRequirementIsUnsupportedAndNothingIsDrawn) {
   std::string why;
   ASSERT_TRUE(write_image(spec.golden, fake.image, why));
-  spec.requires = {{"GL_ARB_fake", {3, 3}}, {"gl >= 3.3", {3, 20}}};
-  CaseRunner check(fake, {RunMode::check, "", ""});
+  spec.required = {{"GL_ARB_fake", {3, 3}}, {"gl >= 3.3", {3, 20}}};
+  CaseRunner check(fake, options(RunMode::check, "", ""));
   EXPECT_EQ(check.run(spec).verdict, Verdict::pass);
-  spec.requires.push_back({"GL_ARB_gpu_shader_fp64", {3, 40}});
+  spec.required.push_back({"GL_ARB_gpu_shader_fp64", {3, 40}});
   size_t frames = fake.frames.size();
   CaseResult r = check.run(spec);
   EXPECT_EQ(r.verdict, Verdict::unsupported);
@@ -259,15 +268,15 @@ TEST_F(CaseRunnerTest, MissingRequirementIsUnsupportedAndNothingIsDrawn) {
   EXPECT_EQ(fake.frames.size(), frames) << "an unsupported case must not be drawn";
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].column, 40);
-  spec.requires = {{"gl >= 4.5", {1, 1}}};
+  spec.required = {{"gl >= 4.5", {1, 1}}};
   EXPECT_EQ(check.run(spec).verdict, Verdict::unsupported);
-  spec.requires = {{"egl", {1, 1}}};
+  spec.required = {{"egl", {1, 1}}};
   EXPECT_EQ(check.run(spec).verdict, Verdict::unsupported);
 }
 
 TEST_F(CaseRunnerTest, RenderModeWritesTheRequestedFile) {
   fs::path target = dir / "r.exr";
-  CaseRunner render(fake, {RunMode::render, "", target.string()});
+  CaseRunner render(fake, options(RunMode::render, "", target.string()));
   CaseResult r = render.run(spec);
   EXPECT_EQ(r.verdict, Verdict::pass) << r.message;
   Image back;

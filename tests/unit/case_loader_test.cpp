@@ -552,10 +552,10 @@ TEST_F(CaseLoaderTest, ExpectFailShortAndLongForms) {
 
 TEST_F(CaseLoaderTest, RequiresBackendsExtensionsAndVersions) {
   CaseSpec s = load_ok(kShaders + "requires: [egl, GL_ARB_gpu_shader_fp64, 'gl >= 4.1']\n");
-  ASSERT_EQ(s.requires.size(), 3u);
-  EXPECT_EQ(s.requires[1].text, "GL_ARB_gpu_shader_fp64");
-  EXPECT_EQ(s.requires[1].pos.column, 17);
-  EXPECT_EQ(load_ok(kShaders + "requires: osmesa\n").requires.size(), 1u);
+  ASSERT_EQ(s.required.size(), 3u);
+  EXPECT_EQ(s.required[1].text, "GL_ARB_gpu_shader_fp64");
+  EXPECT_EQ(s.required[1].pos.column, 17);
+  EXPECT_EQ(load_ok(kShaders + "requires: osmesa\n").required.size(), 1u);
   expect_one_error(kShaders + "requires: [vulkan]\n", "case-value", 2, 12, "requires[0]", "unknown requirement");
   expect_one_error(kShaders + "requires: ['gl >= four']\n", "case-value", 2, 12, "requires[0]");
 }

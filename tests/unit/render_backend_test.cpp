@@ -67,7 +67,7 @@ Image draw_flat(Renderer& r, int size = 32) {
   FrameSpec f;
   f.width = f.height = size;
   f.clear = {0.25f, 0.5f, 0.75f, 1.0f};
-  f.draws.push_back(Draw{b.id, {}});
+  f.draws.push_back(Draw{b.id, {}, {}});
   RenderOutput out = r.render(f);
   EXPECT_TRUE(out.ok) << out.error;
   return out.image;

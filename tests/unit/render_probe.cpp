@@ -72,7 +72,7 @@ bool render_case(Renderer& r, const CaseSpec& c, Image& out, std::string& error)
     bi.projection = projection_matrix(c.camera, c.width, c.height);
     bi.view_pos = c.camera.position;
     Binding bind = bind_uniforms(b.uniforms, o.uniforms, bi, c.file, o.shaders.fragment);
-    frame.draws.push_back(Draw{b.id, bind.settings});
+    frame.draws.push_back(Draw{b.id, bind.settings, {}});  // the probe draws no textures
   }
   RenderOutput ro = r.render(frame);
   if (!ro.ok) {
