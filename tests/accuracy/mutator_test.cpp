@@ -165,7 +165,9 @@ TEST(MutatorStudentMistakes, AnExtraNormalizeCarriesItsProof) {
     EXPECT_NE(m.equivalence.find("normalize of a unit vector"), std::string::npos) << m.equivalence;
   }
   for (const Mutant& m : make_mutants(kPhong))
-    if (m.op != "add-normalize") EXPECT_TRUE(m.equivalence.empty()) << m.op;
+    if (m.op != "add-normalize") {
+      EXPECT_TRUE(m.equivalence.empty()) << m.op;
+    }
 }
 
 }  // namespace

@@ -127,7 +127,9 @@ TEST(Driver, SyntaxErrorSkipsTheTreeRulesWithANote) {
   LintResult alone = l.lint_file(kMisc + "/syntax/pair.frag");
   ASSERT_EQ(count_rule(alone, "syntax"), 1) << dump(alone);
   for (const auto& d : alone.diagnostics) {
-    if (d.rule == "syntax") EXPECT_EQ(d.message.find("pair"), std::string::npos) << d.message;
+    if (d.rule == "syntax") {
+      EXPECT_EQ(d.message.find("pair"), std::string::npos) << d.message;
+    }
   }
 }
 
@@ -245,7 +247,7 @@ TEST(Source, GlobalDeclarationsFromTheFrontEnd) {
   EXPECT_EQ(s.profile, "core");
   ASSERT_EQ(s.lexed.comments.size(), 1u);
   EXPECT_EQ(s.lexed.comments[0].line, 2);
-  std::unique_ptr<SyntaxTree> tree = parse_glsl(s.lexed, ParseOptions{Stage::vertex});
+  std::unique_ptr<SyntaxTree> tree = parse_glsl(s.lexed, ParseOptions{Stage::vertex, 110, ""});
   EXPECT_TRUE(tree->complete);
   const auto& g = tree->unit.globals;
   ASSERT_EQ(g.size(), 5u);

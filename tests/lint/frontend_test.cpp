@@ -17,7 +17,9 @@ using namespace sc;
 using namespace sc::lint;
 
 std::unique_ptr<SyntaxTree> parse(const std::string& text, Stage stage = Stage::fragment) {
-  return parse_glsl(text, ParseOptions{stage});
+  ParseOptions options;
+  options.stage = stage;
+  return parse_glsl(text, options);
 }
 
 // The initializer of the (first) variable named `name`, anywhere in the tree.

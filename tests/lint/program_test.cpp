@@ -245,12 +245,15 @@ TEST(Versions, MissingVersionSuggestsTheConfiguredDefault) {
   LintResult r = l.lint_file(d + "/m.frag");
   ASSERT_EQ(count_rule(r, "missing-version"), 1) << dump(r);
   for (const auto& f : r.diagnostics) {
-    if (f.rule == "missing-version")
+    if (f.rule == "missing-version") {
       EXPECT_EQ(f.message, "no #version directive: checked as GLSL 3.00 es (default-version from --default-version); "
                            "start the file with the version it is written for, e.g. '#version 300 es'");
+    }
     // glslang checks an ES 3.00 file only with the directive: its reasons (glslang's lines
     // "#version: ...", without a line number) are kept, not "glslang rejected the shader".
-    if (f.rule == "compile") EXPECT_EQ(f.message.find("glslang rejected"), std::string::npos) << dump(r);
+    if (f.rule == "compile") {
+      EXPECT_EQ(f.message.find("glslang rejected"), std::string::npos) << dump(r);
+    }
   }
   EXPECT_GE(count_rule(r, "compile"), 1) << dump(r);
 }
@@ -372,7 +375,9 @@ TEST(Isolation, AGlslangCrashLosesNothing) {
   EXPECT_GE(count_rule(r, "compile"), 1) << dump(r);
   EXPECT_EQ(count_rule(r, "float-equality"), 1) << dump(r);  // the other file's findings are all there
   for (const Diagnostic& x : r.diagnostics)
-    if (x.rule == "compile") EXPECT_NE(x.file.find("crash.vert"), std::string::npos) << format(x);
+    if (x.rule == "compile") {
+      EXPECT_NE(x.file.find("crash.vert"), std::string::npos) << format(x);
+    }
 }
 
 TEST(FindDeclaration, WithAQualifierOnTheSameLine) {

@@ -167,7 +167,9 @@ TEST_F(CaseRunnerTest, EveryActiveUniformIsSetEachCaseSoNothingLeaks) {
     const auto& settings = fake.frames[k].draws.at(0).uniforms;
     ASSERT_EQ(settings.size(), 3u);
     for (const auto& s : settings)
-      if (s.name == "strength") EXPECT_EQ(s.values.at(0), k == 0 ? 0.75 : 0.0);
+      if (s.name == "strength") {
+        EXPECT_EQ(s.values.at(0), k == 0 ? 0.75 : 0.0);
+      }
   }
 }
 

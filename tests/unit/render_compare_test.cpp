@@ -84,7 +84,7 @@ Image render_case(const CaseSpec& c) {
     bi.view_pos = c.camera.position;
     Binding bind = bind_uniforms(b.uniforms, o.uniforms, bi, c.file, o.shaders.fragment);
     EXPECT_FALSE(has_errors(bind.diagnostics)) << dump(bind.diagnostics);
-    frame.draws.push_back(Draw{b.id, bind.settings});
+    frame.draws.push_back(Draw{b.id, bind.settings, {}});
   }
   RenderOutput out = r->render(frame);
   EXPECT_TRUE(out.ok) << out.error;

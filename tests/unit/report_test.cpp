@@ -331,7 +331,7 @@ TEST(Junit, EscapesEverythingUsersWrite) {
   r.file = "cases/<&>.yaml";
   r.message = "max error at x=1 <y> & \"z\"\x01\x02 tab\there\nline two";
   r.diagnostics.push_back(make_error("shaders/q&a.frag", 3, 1, "compile", "`<' unexpected \x1f here ]]>"));
-  std::string xml = run_report_junit({r}, summarize({r}, 1), JunitContext{"suite & <co>"});
+  std::string xml = run_report_junit({r}, summarize({r}, 1), JunitContext{"suite & <co>", "", ""});
   EXPECT_EQ(xml.find("a<b"), std::string::npos);
   EXPECT_NE(xml.find("a&lt;b &amp; &quot;c&quot; &apos;d&apos;"), std::string::npos) << xml;
   EXPECT_NE(xml.find("]]&gt;"), std::string::npos) << xml;
