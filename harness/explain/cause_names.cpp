@@ -294,6 +294,15 @@ namespace {
 std::string chapter_repair_term(const Repair& r) {
   std::vector<std::string> names = r.added;
   names.insert(names.end(), r.removed.begin(), r.removed.end());
+  // A light function's call put back (`vec3 result = CalcDirLight(...)` for `vec3(0.0)`): a light
+  // left out of the sum, as drop-light's inverse is named.
+  const std::vector<Token> put_tokens = tokenize(r.replacement);
+  for (size_t k = 0; k + 1 < put_tokens.size(); ++k)
+    if (put_tokens[k].kind == Token::ident && put_tokens[k + 1].text == "(" &&
+        lower(put_tokens[k].text).find("light") != std::string::npos &&
+        std::find(r.removed.begin(), r.removed.end(), put_tokens[k].text) == r.removed.end() &&
+        r.op != "restore-loop")
+      return "lights";
   const bool sampling = r.inside == "texture" || std::find(names.begin(), names.end(), "texture") != names.end();
   // A map used or left out: the sampler of the texture() call the edit puts in (else takes
   // out); a sampler swapped inside texture(): the one put in.

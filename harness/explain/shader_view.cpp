@@ -239,7 +239,10 @@ Alignment align(const ShaderView& s, const ShaderView& r) {
   }
   for (const auto& [sn, rn] : a.to_reference) a.to_student[rn] = sn;
 
-  // Statements: the student's that assigns the same variable; else the most alike.
+  // Statements: the student's that assigns the same variable, in the same way (a
+  // declaration to a declaration, `+=` to `+=`: `vec3 result = vec3(0.0)` is what the
+  // reference's `vec3 result = CalcDirLight(...)` became, not `result += CalcSpotLight(...)`);
+  // else the most alike.
   for (const Statement& rs : r.statements()) {
     const auto rbag = token_bag(r, rs.first, rs.last, nullptr);
     auto it = a.to_student.find(rs.lhs);
@@ -250,7 +253,8 @@ Alignment align(const ShaderView& s, const ShaderView& r) {
       const Statement& ss = s.statements()[k];
       const double j = jaccard(token_bag(s, ss.first, ss.last, &a.to_reference), rbag);
       const bool same = !rs.lhs.empty() && ss.lhs == want;
-      const double score = (same ? 2.0 : 0.0) + j;
+      const bool same_kind = same && ss.op == rs.op && ss.type.empty() == rs.type.empty();
+      const double score = (same ? 2.0 : 0.0) + (same_kind ? 1.0 : 0.0) + j;
       if ((same || j >= 0.4) && score > best) best = score, pick = static_cast<int>(k);
     }
     a.student_statement.push_back(pick);

@@ -267,6 +267,21 @@ TEST(Repairs, MistakeCopiedIntoEveryLightFunctionIsUndoneEverywhere) {
     EXPECT_TRUE(x.copies.empty()) << x.op;
 }
 
+// The directional light left out (`vec3 result = vec3(0.0);`): the reference's declaration of
+// `result` pairs with the student's declaration, not with their `result += CalcSpotLight(...)`,
+// so the call is put back first, and named as a light left out of the sum.
+TEST(Repairs, LightLeftOutOfTheSumIsPutBackAndNamedLights) {
+  const std::string ref_text = shipped("multiple_lights.frag");
+  const std::string student =
+      mistake("multiple_lights.frag", "vec3 result = CalcDirLight(dirLight, norm, viewDir);", "vec3 result = vec3(0.0);");
+  ShaderView s(student), r(ref_text);
+  const std::vector<Repair> repairs = make_repairs(s, &r, 150);
+  ASSERT_FALSE(repairs.empty());
+  EXPECT_EQ(repairs[0].text, ref_text);
+  EXPECT_EQ(repairs[0].op, "restore-statement");
+  EXPECT_EQ(repair_term(repairs[0], false), "lights");
+}
+
 // Every mutant of every shipped shader (the mistakes the mutator models) is undone
 // by some repair of the mutated text: the repairs are the operators' inverses.
 TEST(Repairs, UndoEveryMutatorOperator) {
