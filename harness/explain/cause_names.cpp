@@ -294,6 +294,8 @@ namespace {
 std::string chapter_repair_term(const Repair& r) {
   std::vector<std::string> names = r.added;
   names.insert(names.end(), r.removed.begin(), r.removed.end());
+  // Which light a light function is given (`pointLights[i]` for `pointLights[0]`): the lights.
+  if (lower(r.inside).find("light") != std::string::npos) return "lights";
   // A light function's call put back (`vec3 result = CalcDirLight(...)` for `vec3(0.0)`): a light
   // left out of the sum, as drop-light's inverse is named.
   const std::vector<Token> put_tokens = tokenize(r.replacement);

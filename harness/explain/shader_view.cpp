@@ -200,6 +200,27 @@ void ShaderView::collect() {
     }
     statements_.push_back(s);
   }
+  // A function's parameters are locals of it (the chapters' light functions read `light.direction`
+  // and `normal`), and so is a for loop's counter (`pointLights[i]`): without them no edit could
+  // bring back the reference's code there.
+  for (size_t i = 0; i + 3 < t_.size(); ++i)
+    if (is(i, "for") && is(i + 1, "(") && known_type(t_[i + 2].text) && t_[i + 3].kind == Token::ident) {
+      locals_.emplace(t_[i + 3].text, t_[i + 2].text);
+      declarations_.emplace(t_[i + 3].text, i + 3);
+      declaring.insert(i + 3);
+    }
+  for (size_t i = 1; i + 1 < t_.size(); ++i) {
+    if (t_[i].kind != Token::ident || !is(i + 1, "(") || !(known_type(t_[i - 1].text) || is(i - 1, "void"))) continue;
+    const size_t close = close_of(i + 1);
+    if (close >= t_.size() || !is(close + 1, "{")) continue;  // a definition, not a prototype
+    for (size_t k = i + 2; k + 1 < close; ++k)
+      if (known_type(t_[k].text) && t_[k + 1].kind == Token::ident &&
+          (k + 2 == close || is(k + 2, ",") || is(k + 2, "["))) {
+        locals_.emplace(t_[k + 1].text, t_[k].text);
+        declarations_.emplace(t_[k + 1].text, k + 1);
+        declaring.insert(k + 1);
+      }
+  }
   for (size_t i = 0; i < t_.size(); ++i) {
     if (declaring.count(i)) continue;
     std::string n;

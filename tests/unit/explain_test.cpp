@@ -282,6 +282,37 @@ TEST(Repairs, LightLeftOutOfTheSumIsPutBackAndNamedLights) {
   EXPECT_EQ(repair_term(repairs[0], false), "lights");
 }
 
+// Mistakes inside the light functions and the loop: the parameters (`light`, `normal`) and the
+// loop counter are locals, so the reference's code can be put back there, among the first
+// candidates (multiple_lights.frag gets 112 in all), with the chapter's term.
+TEST(Repairs, LightFunctionParametersAndLoopCounterAreLocals) {
+  ShaderView v(shipped("multiple_lights.frag"));
+  EXPECT_EQ(v.locals().at("light"), "DirLight");  // the first definition's parameter of that name
+  EXPECT_EQ(v.locals().at("normal"), "vec3");
+  EXPECT_EQ(v.locals().at("i"), "int");
+  const std::string ref_text = shipped("multiple_lights.frag");
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
+      {"light-direction", {"vec3 lightDir = normalize(-light.direction);", "vec3 lightDir = normalize(light.direction);"}},
+      {"lights", {"CalcPointLight(pointLights[i],", "CalcPointLight(pointLights[0],"}},
+      {"attenuation", {"light.linear * distance", "light.quadratic * distance"}},
+  };
+  for (const auto& [term, edit] : cases) {
+    std::string student = mistake("multiple_lights.frag", edit.first, edit.second);
+    if (term == "attenuation") {  // swapped: the square goes with the linear term
+      const size_t q = student.find("light.quadratic * (distance * distance)");
+      ASSERT_NE(q, std::string::npos);
+      student.replace(q, 15, "light.linear");
+    }
+    ShaderView s(student), r(ref_text);
+    const std::vector<Repair> repairs = make_repairs(s, &r, 56);
+    size_t fix = repairs.size();
+    for (size_t k = 0; k < repairs.size() && fix == repairs.size(); ++k)
+      if (repairs[k].text == ref_text) fix = k;
+    ASSERT_LT(fix, repairs.size()) << term;
+    EXPECT_EQ(repair_term(repairs[fix], false), term) << repairs[fix].op;
+  }
+}
+
 // Every mutant of every shipped shader (the mistakes the mutator models) is undone
 // by some repair of the mutated text: the repairs are the operators' inverses.
 TEST(Repairs, UndoEveryMutatorOperator) {
