@@ -385,19 +385,18 @@ std::string statement_key(const ShaderView& s, const Statement& st) {
   return key;
 }
 
-// The token at whose start `offset` lies (an insertion's place), or tokens().size().
+// The token at whose start `offset` lies (an insertion's place), or tokens().size(); tokens are
+// in source order, so a binary search (every repair asks, up to a few thousand of them).
 size_t token_starting_at(const ShaderView& s, size_t offset) {
   const auto& t = s.tokens();
-  for (size_t k = 0; k < t.size(); ++k)
-    if (t[k].begin == offset) return k;
-  return t.size();
+  auto it = std::lower_bound(t.begin(), t.end(), offset, [](const Token& x, size_t o) { return x.begin < o; });
+  return it != t.end() && it->begin == offset ? static_cast<size_t>(it - t.begin()) : t.size();
 }
 
 size_t token_ending_at(const ShaderView& s, size_t offset) {
   const auto& t = s.tokens();
-  for (size_t k = 0; k < t.size(); ++k)
-    if (t[k].end == offset) return k;
-  return t.size();
+  auto it = std::lower_bound(t.begin(), t.end(), offset, [](const Token& x, size_t o) { return x.end < o; });
+  return it != t.end() && it->end == offset ? static_cast<size_t>(it - t.begin()) : t.size();
 }
 
 }  // namespace

@@ -205,6 +205,14 @@ TEST(Vulkan, VulkanGlslIsSaidOnceAndCheckedWithTheVulkanTarget) {
   EXPECT_EQ(count_rule(bad, "target"), 0) << dump(bad);
 }
 
+// A file linted with no configuration file and --default-version VERSION PROFILE.
+LintResult lint_with_default(const std::string& path, int version, const char* profile) {
+  LintOptions o = no_config();
+  o.default_version = version;
+  o.default_profile = profile;
+  return Linter(o).lint_file(path);
+}
+
 TEST(Versions, AFileWithoutVersionIs110UnlessConfigured) {
   std::string d = folder("noversion");
   // Written for 3.30 but without #version: as GLSL 1.10, `in`/`out` at file scope do not compile.
@@ -220,11 +228,7 @@ TEST(Versions, AFileWithoutVersionIs110UnlessConfigured) {
   ASSERT_EQ(count_rule(c, "missing-version"), 1) << dump(c);
   EXPECT_NE(c.diagnostics[0].message.find("checked as GLSL 3.30 core (default-version from "), std::string::npos)
       << dump(c);
-  LintOptions o = no_config();
-  o.default_version = 330;
-  o.default_profile = "core";
-  Linter cli(o);
-  LintResult k = cli.lint_file(d + "/m.frag");
+  LintResult k = lint_with_default(d + "/m.frag", 330, "core");
   EXPECT_EQ(count_rule(k, "compile"), 0) << dump(k);
   EXPECT_NE(k.diagnostics[0].message.find("(default-version from --default-version)"), std::string::npos) << dump(k);
   write(d + "/.shadercheck-lint.yaml", "default-version: 335\n");
@@ -238,11 +242,7 @@ TEST(Versions, AFileWithoutVersionIs110UnlessConfigured) {
 TEST(Versions, MissingVersionSuggestsTheConfiguredDefault) {
   std::string d = folder("noversion-es");
   write(d + "/m.frag", "precision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
-  LintOptions o = no_config();
-  o.default_version = 300;
-  o.default_profile = "es";
-  Linter l(o);
-  LintResult r = l.lint_file(d + "/m.frag");
+  LintResult r = lint_with_default(d + "/m.frag", 300, "es");
   ASSERT_EQ(count_rule(r, "missing-version"), 1) << dump(r);
   for (const auto& f : r.diagnostics) {
     if (f.rule == "missing-version") {
