@@ -491,7 +491,8 @@ std::string repair_term(const Repair& r, bool vertex) {
 }
 
 // The phrase of cause_names.h: the edit, its place and the places of its copies.
-std::string edit_phrase(const std::string& original, const Repair& r, const std::string& place) {
+std::string edit_phrase(const std::string& original, const Repair& edit, const std::string& place) {
+  const Repair r = as_quoted(original, edit);
   const std::string here = original.substr(r.begin, r.end - r.begin);
   std::string where = place;
   if (!r.copies.empty()) {  // the same edit made in each copy of the statement

@@ -114,8 +114,9 @@ Cause Search::cause_of(const Tried& t) const {
   Cause c;
   c.term = repair_term(r, st.vertex);
   c.file = st.student->file;
-  c.line = st.view->line_of(r.begin);
-  c.column = st.view->column_of(r.begin);
+  const size_t quoted = as_quoted(st.student->text, r).begin;  // where the phrase's quote starts
+  c.line = st.view->line_of(quoted);
+  c.column = st.view->column_of(quoted);
   c.phrase = edit_phrase(st.student->text, r, "here");
   return c;
 }

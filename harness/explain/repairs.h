@@ -52,4 +52,9 @@ std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* re
 // Two repairs applied together (their byte ranges must not overlap): the text.
 bool combine_repairs(const std::string& original, const Repair& a, const Repair& b, std::string& text);
 
+// `r` as the note quotes it: its range widened over the student's own code until the
+// brackets of both the quoted code and the replacement balance ("`vec3(0.0)` here; with
+// `vec3(0.1)`", not "`vec3(0.0` here"). The widened edit makes the same text.
+Repair as_quoted(const std::string& original, const Repair& r);
+
 }  // namespace sc

@@ -280,6 +280,45 @@ TEST(Repairs, LightLeftOutOfTheSumIsPutBackAndNamedLights) {
   EXPECT_EQ(repairs[0].text, ref_text);
   EXPECT_EQ(repairs[0].op, "restore-statement");
   EXPECT_EQ(repair_term(repairs[0], false), "lights");
+  // The quote is the student's whole call, brackets balanced (it read "`vec3(0.0` here").
+  EXPECT_EQ(edit_phrase(student, repairs[0], "here"), "`vec3(0.0)` here; with `CalcDirLight(dirLight, norm, viewDir)`");
+  const Repair quoted = as_quoted(student, repairs[0]);
+  EXPECT_EQ(student.substr(0, quoted.begin) + quoted.replacement + student.substr(quoted.end), ref_text);
+}
+
+// Every quote a note makes of a repair of a shipped shader's mutant has balanced
+// brackets on both sides, is the student's own bytes, and makes the same edit.
+TEST(Repairs, QuotesBalanceTheirBrackets) {
+  auto balanced = [](const std::string& t) {
+    int depth = 0;
+    for (char c : t) {
+      depth += (c == '(' || c == '[') - (c == ')' || c == ']');
+      if (depth < 0) return false;
+    }
+    return depth == 0;
+  };
+  int widened = 0, quotes = 0;
+  for (const char* name : {"specular.frag", "materials.frag", "lighting_scene.vert", "multiple_lights.frag"}) {
+    const std::string ref_text = shipped(name);
+    ShaderView ref(ref_text);
+    for (const Mutant& m : make_mutants(ref_text)) {
+      for (const Repair& r : make_repairs(ShaderView(m.text), &ref, 20)) {
+        if (r.op == "insert-statement" || !r.one_range) continue;
+        const Repair q = as_quoted(m.text, r);
+        ++quotes;
+        if (q.begin == r.begin && q.end == r.end) {
+          EXPECT_TRUE(balanced(m.text.substr(r.begin, r.end - r.begin)) && balanced(r.replacement)) << name;
+          continue;
+        }
+        ++widened;
+        const std::string here = m.text.substr(q.begin, q.end - q.begin);
+        EXPECT_TRUE(balanced(here) && balanced(q.replacement)) << name << ": `" << here << "` / `" << q.replacement << "`";
+        EXPECT_EQ(m.text.substr(0, q.begin) + q.replacement + m.text.substr(q.end), r.text) << here;
+      }
+    }
+  }
+  EXPECT_GT(widened, 0);
+  EXPECT_GT(quotes, 1000);
 }
 
 // Mistakes inside the light functions and the loop: the parameters (`light`, `normal`) and the
