@@ -100,21 +100,32 @@ bool version_comes_first(const StageUnit& unit) {
   return unit.scan.version_line != 0 && !toks.empty() && toks[0].directive && toks[0].line == unit.scan.version_line;
 }
 
-// A UTF-8 byte-order mark before the first line: glslang (and Mesa) stop at it with
-// "unexpected token", so its errors on that line (and a "#version must occur first" it causes)
-// are replaced by one that names the mark and how to remove it.
-void replace_bom_errors(const StageUnit& unit, Diagnostics& out) {
-  if (!starts_with_bom(unit.source.text)) return;
+}  // namespace
+
+bool drop_bom_errors(const StageUnit& unit, Diagnostics& out) {
+  if (!starts_with_bom(unit.source.text)) return false;
   const std::string file = unit.source.files[0];
   const bool version_first = version_comes_first(unit);
   auto caused = [&](const Diagnostic& d) {
     if (d.severity != Severity::error || d.file != file) return false;
     return d.line == 1 || (version_first && d.line == unit.scan.version_line &&
-                           d.message.find("must occur first") != std::string::npos);
+                           (d.message.find("must occur first") != std::string::npos ||       // glslang
+                            d.message.find("must appear on the first line") != std::string::npos));  // Mesa
   };
-  size_t before = out.size();
+  const size_t before = out.size();
   out.erase(std::remove_if(out.begin(), out.end(), caused), out.end());
-  if (out.size() == before) return;
+  return out.size() != before;
+}
+
+namespace {
+
+// A UTF-8 byte-order mark before the first line: glslang stops at it with "unexpected
+// token", so its errors on that line (and a "#version must occur first" it causes) are
+// replaced by one that names the mark and how to remove it.
+void replace_bom_errors(const StageUnit& unit, Diagnostics& out) {
+  const bool version_first = version_comes_first(unit);
+  if (!drop_bom_errors(unit, out)) return;
+  const std::string file = unit.source.files[0];
   std::string what = version_first ? "precedes '#version'" : "starts the file";
   out.insert(out.begin(), Diagnostic{file, 1, 1, Severity::error, rule_id::kCompile,
                                      "a UTF-8 byte-order mark (the bytes EF BB BF) " + what +

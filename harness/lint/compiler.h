@@ -36,4 +36,10 @@ LinkResult compile_and_link(const std::vector<StageUnit*>& stages, bool link);
 // Exposed for tests.
 Diagnostics parse_glslang_log(const std::string& log, const StageUnit& unit, const std::string& rule);
 
+// Removes from `out` the errors a UTF-8 byte-order mark at the start of the unit's file
+// causes (those on line 1, and "#version must occur first" / "must appear on the first
+// line" when only comments precede the directive); true when it removed any. The glslang
+// pass reports the mark itself, once; Mesa's --mesa pass drops its own copies with this.
+bool drop_bom_errors(const StageUnit& unit, Diagnostics& out);
+
 }  // namespace sc::lint

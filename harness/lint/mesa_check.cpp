@@ -4,6 +4,7 @@
 
 #include "core/mesa_log.h"
 #include "core/rule_ids.h"
+#include "lint/compiler.h"
 #include "render/driver_compiler.h"
 
 namespace sc::lint {
@@ -37,7 +38,10 @@ class DriverChecker : public MesaChecker {
     // A link is only reported when both stages compiled; the "does not link" fallback
     // message is the renderer's wording, kept.
     for (const StageUnit* u : {vs, fs})
-      if (u) remap(out, *u);
+      if (u) {
+        remap(out, *u);
+        drop_bom_errors(*u, out);  // glslang's pass names the mark (compiler.cpp)
+      }
     return out;
   }
 
