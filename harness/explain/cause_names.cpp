@@ -58,6 +58,18 @@ std::string term_of_name(const std::string& name) {
 
 bool is_colour(const std::string& term) { return term == "light-colour" || term == "object-colour"; }
 
+// The places `text` calls a function whose name has "light" in it (`result += CalcPointLight(`),
+// not those that declare one (`vec3 CalcPointLight(`): after punctuation or `return`.
+int light_calls(const std::string& text) {
+  const std::vector<Token> t = tokenize(text);
+  int n = 0;
+  for (size_t k = 1; k + 1 < t.size(); ++k)
+    if (t[k].kind == Token::ident && t[k + 1].text == "(" && lower(t[k].text).find("light") != std::string::npos &&
+        (t[k - 1].kind == Token::punct || t[k - 1].text == "return"))
+      ++n;
+  return n;
+}
+
 }  // namespace
 
 std::string code_quote(const std::string& s) {
@@ -294,13 +306,16 @@ namespace {
 std::string chapter_repair_term(const Repair& r) {
   std::vector<std::string> names = r.added;
   names.insert(names.end(), r.removed.begin(), r.removed.end());
+  // The lights are a term where the shader sums several light functions' results (the
+  // multiple-lights chapter); a one-light shader's helper `calcLight(...)` is not.
+  const bool several_lights = light_calls(r.text) >= 2;
   // Which light a light function is given (`pointLights[i]` for `pointLights[0]`): the lights.
-  if (lower(r.inside).find("light") != std::string::npos) return "lights";
+  if (several_lights && lower(r.inside).find("light") != std::string::npos) return "lights";
   // A light function's call put back (`vec3 result = CalcDirLight(...)` for `vec3(0.0)`): a light
   // left out of the sum, as drop-light's inverse is named.
   const std::vector<Token> put_tokens = tokenize(r.replacement);
   for (size_t k = 0; k + 1 < put_tokens.size(); ++k)
-    if (put_tokens[k].kind == Token::ident && put_tokens[k + 1].text == "(" &&
+    if (several_lights && put_tokens[k].kind == Token::ident && put_tokens[k + 1].text == "(" &&
         lower(put_tokens[k].text).find("light") != std::string::npos &&
         std::find(r.removed.begin(), r.removed.end(), put_tokens[k].text) == r.removed.end() &&
         r.op != "restore-loop")
@@ -476,7 +491,8 @@ std::string repair_term(const Repair& r, bool vertex) {
       return "attenuation";
     }
     // result += CalcSpotLight(...): a light put back into the sum (drop-light's inverse).
-    if (term_of_name(r.added[0]) == "output" && r.replacement.find('(') != std::string::npos) return "lights";
+    if (term_of_name(r.added[0]) == "output" && r.replacement.find('(') != std::string::npos && light_calls(r.text) >= 2)
+      return "lights";
   }
   if (r.op == "insert-statement") {
     const std::string t = first_term(r.added);

@@ -59,6 +59,9 @@ class Builder {
   std::set<std::string> seen_;
 };
 
+// The call an offset sits in: "reflect", "pow-exponent" (pow's second argument), ... or "".
+std::string enclosing_call(const ShaderView& v, size_t offset);
+
 // The operators, in the order they are tried (repairs.cpp calls them).
 void restore_statements(Builder& b);
 void restore_loop_headers(Builder& b);  // a for loop's bounds, paired in order

@@ -30,6 +30,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+}  // namespace
+
 // The call an offset sits in: "reflect", "pow-exponent" (pow's second argument), ... or "".
 std::string enclosing_call(const ShaderView& v, size_t offset) {
   const auto& t = v.tokens();
@@ -54,8 +56,6 @@ std::string enclosing_call(const ShaderView& v, size_t offset) {
   }
   return best;
 }
-
-}  // namespace
 
 Builder::Builder(const ShaderView& student, const ShaderView* reference, size_t limit)
     : s(student), r(reference), limit_(limit) {

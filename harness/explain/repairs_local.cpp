@@ -266,6 +266,17 @@ void matrix_orders(Builder& b) {
   }
 }
 
+// True when `v` defines a function `name` (`vec3 calcLight(...) {`), not only calls it.
+bool defines_function(const ShaderView& v, const std::string& name) {
+  const auto& t = v.tokens();
+  for (size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k].text != name || t[k - 1].kind != Token::ident || !v.is(k + 1, "(")) continue;
+    const size_t close = v.close_of(k + 1);
+    if (close + 1 < t.size() && v.is(close + 1, "{")) return true;
+  }
+  return false;
+}
+
 // The mutator's own operators that undo themselves: a subtraction reversed back,
 // reflect's sign or arguments, a uniform or a direction swapped back.
 void inverse_mutants(Builder& b) {
@@ -290,7 +301,13 @@ void inverse_mutants(Builder& b) {
     for (size_t i = 0; i < b.s.tokens().size(); ++i)
       if (b.s.tokens()[i].begin == m.begin) k = b.statement_at(i);
     const auto ref = reference_names(b, k);
-    if (b.r && k >= 0 && b.reference_statement(k) && !ref.count(b.reference_name(m.after))) continue;
+    // A uniform handed to a helper function of the student's own (`calcLight(viewPos, n)`):
+    // the statement the call sits in cannot be held against the reference's, which has no such call.
+    const std::string call = enclosing_call(b.s, m.begin);
+    const bool helper_argument = m.op == "swap-uniform" && !call.empty() && defines_function(b.s, call) &&
+                                 (!b.r || (!defines_function(*b.r, call) && b.r->declared(m.after)));
+    if (!helper_argument && b.r && k >= 0 && b.reference_statement(k) && !ref.count(b.reference_name(m.after)))
+      continue;
     // A name the reference does not have (a halfway vector) is what the mistake is about.
     std::vector<std::string> foreign;
     if (b.r && !b.r->declared(m.before)) foreign.push_back(m.before);

@@ -286,6 +286,43 @@ TEST(Repairs, LightLeftOutOfTheSumIsPutBackAndNamedLights) {
   EXPECT_EQ(student.substr(0, quoted.begin) + quoted.replacement + student.substr(quoted.end), ref_text);
 }
 
+// A one-light shader whose Phong model sits in a helper `calcLight(...)`, called once: a wrong
+// argument there is not "the lights" (that term is for shaders that sum several lights).
+TEST(Repairs, OneLightHelperFunctionIsNotTheLights) {
+  const std::string ref_text = shipped("specular.frag");
+  const std::string right = R"(#version 330 core
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 lightPos;
+uniform vec3 viewPos;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+vec3 calcLight(vec3 source, vec3 norm) {
+    vec3 ambient = 0.1 * lightColor;
+    vec3 lightDir = normalize(source - FragPos);
+    vec3 diffuse = max(dot(norm, lightDir), 0.0) * lightColor;
+    vec3 viewDir = normalize(viewPos - FragPos);
+    vec3 reflectDir = reflect(-lightDir, norm);
+    vec3 specular = 0.5 * pow(max(dot(viewDir, reflectDir), 0.0), 32.0) * lightColor;
+    return ambient + diffuse + specular;
+}
+void main() {
+    FragColor = vec4(calcLight(lightPos, normalize(Normal)) * objectColor, 1.0);
+}
+)";
+  std::string student = right;
+  student.replace(student.find("calcLight(lightPos"), 18, "calcLight(viewPos");
+  ShaderView s(student), r(ref_text);
+  bool found = false;
+  for (const Repair& x : make_repairs(s, &r, 300)) {
+    if (x.text != right) continue;
+    found = true;
+    EXPECT_NE(repair_term(x, false), "lights") << x.op;
+  }
+  EXPECT_TRUE(found);
+}
+
 // Every quote a note makes of a repair of a shipped shader's mutant has balanced
 // brackets on both sides, is the student's own bytes, and makes the same edit.
 TEST(Repairs, QuotesBalanceTheirBrackets) {
