@@ -317,9 +317,15 @@ class GradeRun {
   std::string limits_problem(const JobSpec& check, const CaseResult& r) const {
     bool out_of_memory = false;
     for (const Diagnostic& d : r.diagnostics) out_of_memory = out_of_memory || d.rule == rule_id::kGradeMemory;
-    if (!(r.verdict == Verdict::crash || r.verdict == Verdict::timeout || out_of_memory)) return "";
+    // An error too: every student would get it (no GL context under the limit, on Debian 13).
+    if (!(r.verdict == Verdict::crash || r.verdict == Verdict::timeout || r.verdict == Verdict::error || out_of_memory))
+      return "";
     const std::string limit =
-        out_of_memory || r.verdict == Verdict::crash
+        r.verdict == Verdict::error && !out_of_memory
+            ? (memory_ > 0 ? "under a memory limit (" + std::to_string(memory_) +
+                                 " MiB) that is most often the limit: raise --memory-limit"
+                           : std::string("the grader cannot render here: see the message"))
+        : out_of_memory || r.verdict == Verdict::crash
             ? "the memory limit (" + (memory_ > 0 ? std::to_string(memory_) + " MiB" : std::string("none")) +
                   ") is too low for the lab's own shaders: raise --memory-limit"
         : memory_ > 0
@@ -337,6 +343,11 @@ class GradeRun {
   // student would read "crash" or "memory" for a limit the instructor set too low.
   bool check_limits() {
     if (todo_.empty()) return true;
+    // The checking workers fork from the process the grading workers fork from, with the
+    // same mappings: the image module counts towards RLIMIT_AS (hundreds of MiB of address
+    // space on Debian 13), so a check without it passed limits the real workers then failed
+    // under (every student's case an error).
+    preload_image_module();
     ExerciseFiles own;  // no stage submitted: each case's own (reference) shaders
     own.ok = true;
     std::vector<JobSpec> checks;
