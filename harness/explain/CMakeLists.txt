@@ -7,6 +7,7 @@ add_library(sc_explain STATIC
   explain.cpp
   explain_hook.cpp
   mutant_match.cpp
+  quoted_range.cpp
   repairs.cpp
   repairs_local.cpp
   shader_view.cpp)
