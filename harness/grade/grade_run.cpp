@@ -351,14 +351,17 @@ class GradeRun {
     ExerciseFiles own;  // no stage submitted: each case's own (reference) shaders
     own.ok = true;
     std::vector<JobSpec> checks;
-    for (const Exercise& e : a_.exercises) {
-      JobSpec j;
-      j.exercise = &e;
-      j.graded = &e.cases.front();
-      j.files = &own;
-      j.reference = reference_;
-      checks.push_back(j);
-    }
+    // Every case, not each exercise's first: cases of one exercise need different memory
+    // (materials-gold ran out at 740 MiB on Debian 12 where materials-default rendered).
+    for (const Exercise& e : a_.exercises)
+      for (const GradedCase& c : e.cases) {
+        JobSpec j;
+        j.exercise = &e;
+        j.graded = &c;
+        j.files = &own;
+        j.reference = reference_;
+        checks.push_back(j);
+      }
     PoolOptions first = workers_.pool;
     first.jobs = std::min<int>(opt_.jobs, static_cast<int>(checks.size()));
     std::string problem;
@@ -396,17 +399,46 @@ class GradeRun {
       r.file = j.graded >= 0 ? specs_[k].graded->spec.file : "";
       return r;
     };
-    PoolRun ran = run_pool(todo_.size(), workers_.pool, job_fn(specs_, worker_), skeleton, [&](size_t k, CaseResult&& r) {
+    auto record = [&](size_t k, const CaseResult& r) {
       const Job& j = jobs_[todo_[k]];
-      if (r.verdict == Verdict::interrupted) return;
       append(journal_, journal_path_, j.key, j.hash, r);
       progress.step(subs_[j.student].name + " / " + (j.graded >= 0 ? r.name : "lint " + specs_[k].exercise->name),
                     verdict_name(r.verdict));
+    };
+    std::vector<size_t> again;  // todo indices to run once more, in fresh workers
+    PoolRun ran = run_pool(todo_.size(), workers_.pool, job_fn(specs_, worker_), skeleton, [&](size_t k, CaseResult&& r) {
+      if (r.verdict == Verdict::interrupted) return;
+      if (out_of_resources(r)) return again.push_back(k);
+      record(k, r);
     });
+    if (!again.empty() && !ran.interrupted) {
+      // A worker grows over its jobs (programs, goldens, the allocator's arenas): near the
+      // memory limit a case can fail in a worker that has run others and render in a fresh
+      // one. The fresh worker's answer is the case's, whatever ran before it.
+      std::vector<JobSpec> specs;
+      for (size_t k : again) specs.push_back(specs_[k]);
+      PoolOptions fresh = workers_.pool;
+      fresh.jobs = std::min<int>(fresh.jobs, static_cast<int>(again.size()));
+      ran = run_pool(
+          again.size(), fresh, job_fn(specs, std::make_shared<std::unique_ptr<GradeWorker>>()),
+          [&](size_t i) { return skeleton(again[i]); },
+          [&](size_t i, CaseResult&& r) {
+            if (r.verdict != Verdict::interrupted) record(again[i], r);
+          });
+    }
     progress.finish();
     std::string why;
     if (!journal_.sync(why)) stop(journal_path_, rule_id::kGradeIo, "cannot sync the journal: " + why);
     return ran;
+  }
+
+  // A case that ended for want of memory or of a renderer, under a memory limit: the
+  // worker's state may be the cause (grade_jobs runs it again in a fresh worker).
+  bool out_of_resources(const CaseResult& r) const {
+    if (memory_ <= 0) return false;
+    for (const Diagnostic& d : r.diagnostics)
+      if (d.rule == rule_id::kGradeMemory) return true;
+    return r.verdict == Verdict::crash || (r.verdict == Verdict::error && r.message.rfind("cannot render: ", 0) == 0);
   }
 
   // A result appended to a journal; the first failure is reported and remembered.

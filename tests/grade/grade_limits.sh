@@ -59,4 +59,17 @@ expect_status 2 "$SHADERCHECK" grade "$TMP/lab09.yaml" --submissions "$TMP/one" 
 expect_output "do not render under the grader's limits"
 expect_output "raise --memory-limit"
 grep -q "crash" "$TMP/g2/gradebook.csv" 2>/dev/null && fail "students were graded under a broken limit"
-echo "ok: zip64, bad CRC, 2000 members, 8 folders deep, memory limit"
+# Near the edge (600-1000 MiB on Debian 12 and 13) a limit either stops the run or costs the lab's
+# own shaders nothing: the check renders every case as the workers will, and a case that runs out
+# in a worker that has grown is run again in a fresh one.
+for m in 600 650 700 750 800 850 900 950 1000; do
+  rm -rf "$TMP/g3"
+  "$SHADERCHECK" grade "$TMP/lab09.yaml" --submissions "$TMP/one" --out "$TMP/g3" --jobs 1 --memory-limit $m \
+    --no-explain >"$TMP/edge" 2>&1 && rc=0 || rc=$?
+  if [ $rc = 2 ]; then grep -q "do not render under the grader's limits" "$TMP/edge" || { cat "$TMP/edge"; fail "$m MiB: exit 2 without the limits message"; }
+  elif [ $rc = 0 ]; then
+    total=$(python3 -c 'import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))["total"])' "$TMP/g3/gradebook.csv")
+    [ "$total" = 16 ] || [ "$total" = 16.0 ] || { cat "$TMP/edge"; fail "$m MiB: the lab's own shaders got $total of 16"; }
+  else cat "$TMP/edge"; fail "$m MiB: exit $rc"; fi
+done
+echo "ok: zip64, bad CRC, 2000 members, 8 folders deep, memory limit and its edge"
