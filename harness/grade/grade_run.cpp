@@ -364,6 +364,10 @@ class GradeRun {
       }
     PoolOptions first = workers_.pool;
     first.jobs = std::min<int>(opt_.jobs, static_cast<int>(checks.size()));
+    // The first problem ends the check: the rest would only wait out their time limits
+    // (under a tight limit a driver can stall instead of failing, 10 s a case).
+    int found[2] = {-1, -1};
+    if (::pipe2(found, O_CLOEXEC) == 0) first.cancel_fd = found[0];
     std::string problem;
     run_pool(
         checks.size(), first, job_fn(checks, std::make_shared<std::unique_ptr<GradeWorker>>()),
@@ -373,8 +377,12 @@ class GradeRun {
           return r;
         },
         [&](size_t k, CaseResult&& r) {
-          if (problem.empty()) problem = limits_problem(checks[k], r);
+          if (!problem.empty()) return;
+          problem = limits_problem(checks[k], r);
+          if (!problem.empty() && found[1] >= 0) (void)!::write(found[1], "x", 1);
         });
+    for (int fd : found)
+      if (fd >= 0) ::close(fd);
     return problem.empty() || stop(opt_.assignment, rule_id::kGradeLimits, problem);
   }
 

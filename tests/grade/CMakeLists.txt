@@ -16,3 +16,6 @@ endforeach()
 set_tests_properties(grade.class PROPERTIES RUN_SERIAL TRUE)
 # 17 students over the 18 cases of advanced-lighting.yaml, with an explain job per failing visible case.
 set_tests_properties(grade.chapters PROPERTIES TIMEOUT 900)
+# grade.limits sweeps five memory limits near the edge, each a grade run that a stalled
+# driver can hold for a case's 10 s time limit.
+set_tests_properties(grade.limits PROPERTIES TIMEOUT 300)

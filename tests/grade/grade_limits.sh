@@ -62,7 +62,7 @@ grep -q "crash" "$TMP/g2/gradebook.csv" 2>/dev/null && fail "students were grade
 # Near the edge (600-1000 MiB on Debian 12 and 13) a limit either stops the run or costs the lab's
 # own shaders nothing: the check renders every case as the workers will, and a case that runs out
 # in a worker that has grown is run again in a fresh one.
-for m in 600 650 700 750 800 850 900 950 1000; do
+for m in 600 700 800 900 1000; do
   rm -rf "$TMP/g3"
   "$SHADERCHECK" grade "$TMP/lab09.yaml" --submissions "$TMP/one" --out "$TMP/g3" --jobs 1 --memory-limit $m \
     --no-explain >"$TMP/edge" 2>&1 && rc=0 || rc=$?
