@@ -15,6 +15,7 @@ add_library(sc_grade STATIC
   grade_plan.cpp
   platform.cpp
   grade_run.cpp
+  limits_check.cpp
   grade_merge.cpp)
 target_link_libraries(sc_grade
   PUBLIC sc_run sc_core sc_cases sc_gradebook sc_explain

@@ -26,6 +26,7 @@
 #include "grade/grade_merge.h"
 #include "grade/grade_plan.h"
 #include "grade/journal.h"
+#include "grade/limits_check.h"
 #include "grade/submission.h"
 #include "image/image_module.h"
 #include "report/grade_report.h"
@@ -43,13 +44,6 @@ bool is_inside(const fs::path& child, const fs::path& parent) {
   fs::path c = fs::weakly_canonical(child, ec), p = fs::weakly_canonical(parent, ec);
   auto [pe, ce] = std::mismatch(p.begin(), p.end(), c.begin(), c.end());
   return pe == p.end();
-}
-
-// "10 s", "2.5 s": a limit as the user typed it, not std::to_string's "10.000000".
-std::string format_seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", s);
-  return buf;
 }
 
 // The output folder's lock, released with the process however it ends.
@@ -313,31 +307,6 @@ class GradeRun {
     };
   }
 
-  // Why the reference shaders do not render under the grader's limits ("" when they do).
-  std::string limits_problem(const JobSpec& check, const CaseResult& r) const {
-    bool out_of_memory = false;
-    for (const Diagnostic& d : r.diagnostics) out_of_memory = out_of_memory || d.rule == rule_id::kGradeMemory;
-    // An error too: every student would get it (no GL context under the limit, on Debian 13).
-    if (!(r.verdict == Verdict::crash || r.verdict == Verdict::timeout || r.verdict == Verdict::error || out_of_memory))
-      return "";
-    const std::string limit =
-        r.verdict == Verdict::error && !out_of_memory
-            ? (memory_ > 0 ? "under a memory limit (" + std::to_string(memory_) +
-                                 " MiB) that is most often the limit: raise --memory-limit"
-                           : std::string("the grader cannot render here: see the message"))
-        : out_of_memory || r.verdict == Verdict::crash
-            ? "the memory limit (" + (memory_ > 0 ? std::to_string(memory_) + " MiB" : std::string("none")) +
-                  ") is too low for the lab's own shaders: raise --memory-limit"
-        : memory_ > 0
-            // Under a tight address-space limit some drivers (Mesa's EGL on
-            // Debian sid) stall instead of failing: name both limits.
-            ? "the time limit (" + format_seconds(timeout_) + ") or the memory limit (" + std::to_string(memory_) +
-                  " MiB) is too low for the lab's own shaders: raise --memory-limit or --timeout"
-            : "the time limit (" + format_seconds(timeout_) + ") is too short for the lab's own shaders: raise --timeout";
-    return "the reference shaders of case '" + check.graded->spec.name + "' do not render under the grader's limits (" +
-           verdict_name(r.verdict) + (r.message.empty() ? "" : ": " + r.message) + "): " + limit +
-           "; nobody was graded";
-  }
 
   // The grader's own limits must let the reference shaders render: otherwise every
   // student would read "crash" or "memory" for a limit the instructor set too low.
@@ -378,7 +347,7 @@ class GradeRun {
         },
         [&](size_t k, CaseResult&& r) {
           if (!problem.empty()) return;
-          problem = limits_problem(checks[k], r);
+          problem = limits_problem(checks[k].graded->spec.name, r, memory_, timeout_);
           if (!problem.empty() && found[1] >= 0) (void)!::write(found[1], "x", 1);
         });
     for (int fd : found)
