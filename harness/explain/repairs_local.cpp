@@ -305,7 +305,7 @@ void inverse_mutants(Builder& b) {
     // the statement the call sits in cannot be held against the reference's, which has no such call.
     const std::string call = enclosing_call(b.s, m.begin);
     const bool helper_argument = m.op == "swap-uniform" && !call.empty() && defines_function(b.s, call) &&
-                                 (!b.r || (!defines_function(*b.r, call) && b.r->declared(m.after)));
+                                 b.r && !defines_function(*b.r, call) && b.r->declared(m.after);
     if (!helper_argument && b.r && k >= 0 && b.reference_statement(k) && !ref.count(b.reference_name(m.after)))
       continue;
     // A name the reference does not have (a halfway vector) is what the mistake is about.

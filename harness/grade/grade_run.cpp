@@ -307,7 +307,6 @@ class GradeRun {
     };
   }
 
-
   // The grader's own limits must let the reference shaders render: otherwise every
   // student would read "crash" or "memory" for a limit the instructor set too low.
   bool check_limits() {
@@ -385,7 +384,7 @@ class GradeRun {
     std::vector<size_t> again;  // todo indices to run once more, in fresh workers
     PoolRun ran = run_pool(todo_.size(), workers_.pool, job_fn(specs_, worker_), skeleton, [&](size_t k, CaseResult&& r) {
       if (r.verdict == Verdict::interrupted) return;
-      if (out_of_resources(r)) return again.push_back(k);
+      if (out_of_resources(r, memory_)) return again.push_back(k);
       record(k, r);
     });
     if (!again.empty() && !ran.interrupted) {
@@ -407,15 +406,6 @@ class GradeRun {
     std::string why;
     if (!journal_.sync(why)) stop(journal_path_, rule_id::kGradeIo, "cannot sync the journal: " + why);
     return ran;
-  }
-
-  // A case that ended for want of memory or of a renderer, under a memory limit: the
-  // worker's state may be the cause (grade_jobs runs it again in a fresh worker).
-  bool out_of_resources(const CaseResult& r) const {
-    if (memory_ <= 0) return false;
-    for (const Diagnostic& d : r.diagnostics)
-      if (d.rule == rule_id::kGradeMemory) return true;
-    return r.verdict == Verdict::crash || (r.verdict == Verdict::error && r.message.rfind("cannot render: ", 0) == 0);
   }
 
   // A result appended to a journal; the first failure is reported and remembered.

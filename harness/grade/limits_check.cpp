@@ -14,11 +14,22 @@ std::string format_seconds(double s) {
   return buf;
 }
 
+bool ran_out_of_memory(const CaseResult& r) {
+  for (const Diagnostic& d : r.diagnostics)
+    if (d.rule == rule_id::kGradeMemory) return true;
+  return false;
+}
+
 }  // namespace
 
+bool out_of_resources(const CaseResult& r, long memory_mb) {
+  if (memory_mb <= 0) return false;
+  return ran_out_of_memory(r) || r.verdict == Verdict::crash ||
+         (r.verdict == Verdict::error && r.message.rfind("cannot render: ", 0) == 0);
+}
+
 std::string limits_problem(const std::string& case_name, const CaseResult& r, long memory_mb, double timeout_s) {
-  bool out_of_memory = false;
-  for (const Diagnostic& d : r.diagnostics) out_of_memory = out_of_memory || d.rule == rule_id::kGradeMemory;
+  const bool out_of_memory = ran_out_of_memory(r);
   // An error too: every student would get it (no GL context under the limit, on Debian 13).
   if (!(r.verdict == Verdict::crash || r.verdict == Verdict::timeout || r.verdict == Verdict::error || out_of_memory))
     return "";

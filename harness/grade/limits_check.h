@@ -12,4 +12,8 @@ namespace sc {
 // is (every student would get it). memory_mb <= 0: no memory limit.
 std::string limits_problem(const std::string& case_name, const CaseResult& r, long memory_mb, double timeout_s);
 
+// A case that ended for want of memory or of a renderer under a memory limit (memory_mb > 0):
+// the worker's state may be the cause, so grade runs it once more in a fresh worker.
+bool out_of_resources(const CaseResult& r, long memory_mb);
+
 }  // namespace sc
