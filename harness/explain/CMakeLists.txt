@@ -10,6 +10,7 @@ add_library(sc_explain STATIC
   quoted_range.cpp
   repairs.cpp
   repairs_local.cpp
+  repair_order.cpp
   shader_view.cpp)
 target_include_directories(sc_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sc_explain PUBLIC sc_run sc_accuracy)

@@ -70,6 +70,17 @@ int light_calls(const std::string& text) {
   return n;
 }
 
+// Whether the name a repair puts in is multiplied by itself there (`lightColor * lightColor`).
+bool beside_itself(const Repair& r) {
+  const std::vector<Token> t = tokenize(r.text);
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k].begin != r.begin || t[k].text != r.replacement) continue;
+    return (k >= 2 && t[k - 1].text == "*" && t[k - 2].text == r.replacement) ||
+           (k + 2 < t.size() && t[k + 1].text == "*" && t[k + 2].text == r.replacement);
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string code_quote(const std::string& s) {
@@ -419,6 +430,21 @@ std::string repair_term(const Repair& r, bool vertex) {
   const std::string chapter = chapter_repair_term(r);
   if (!chapter.empty()) return chapter;
   if (r.inside == "pow-exponent") return "shininess";
+  // pow()'s arguments exchanged, or one pow() too many: the exponent, the shininess, is misused.
+  auto has_name = [](const std::vector<std::string>& names, const char* n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  if ((r.op == "swap-arguments" && has_name(r.added, "pow")) || (r.op == "remove-call" && has_name(r.removed, "pow")))
+    return "shininess";
+  if (r.op == "remove-swizzle") {  // the components of the name reordered
+    const std::string t = first_term(r.removed);
+    return t.empty() ? of_statement : t;
+  }
+  if (r.op == "add-call" && r.added.size() > 1 && r.added[0] == "normalize") {
+    // The direction that was not unit length, by its name (`normalize(L)` in reflect() is the light's).
+    const std::string t = term_of_name(r.added[1]);
+    if (!t.empty() && t != "position") return t;
+  }
   if (r.op == "restore-loop") return "lights";  // the chapters' one loop is over the point lights
   if (r.inside == "reflect" && !r.added.empty()) {
     // The light's position for its direction in reflect(): the light direction.
@@ -442,9 +468,23 @@ std::string repair_term(const Repair& r, bool vertex) {
     return t.empty() ? of_statement : t;
   }
   if (r.op == "add-factor" || r.op == "other-uniform" || r.op == "uniform-for-constant" || r.op == "restore-call" ||
-      r.op == "restore-statement" || r.op == "remove-factor" || r.op == "remove-term") {
-    if (first_term(r.removed) == "reflection" && first_term(r.added) != "reflection")
+      r.op == "restore-statement" || r.op == "remove-factor" || r.op == "remove-term" || r.op == "remove-statement") {
+    if (of_statement != "output" && first_term(r.removed) == "reflection" && first_term(r.added) != "reflection")
       return "reflection";  // a halfway vector taken out where the reflection vector belongs
+    // A light's or material's member where another belongs: the term of the one that belongs
+    // (`light.ambient` for `light.specular` in a `result += ...` of the student's is specular).
+    if (r.op == "other-uniform" && !r.added.empty() && r.added[0].find('.') != std::string::npos) {
+      const std::string t = term_of_name(r.added[0]);
+      if (t == "ambient" || t == "diffuse" || t == "specular" || t == "shininess") return t;
+    }
+    // Only the exponent taken out (`pow(spec, SHININESS)` -> `spec`): the shininess, applied twice.
+    if ((r.op == "restore-statement" || r.op == "restore-call") && r.added.empty() && !r.removed.empty() &&
+        first_term(r.removed) == "shininess")
+      return "shininess";
+    // One colour swapped for the other beside which it already stands (`d * lightColor *
+    // objectColor` -> `d * lightColor * lightColor`): the one taken out was one too many there.
+    if (r.op == "other-uniform" && is_colour(colour(r.added)) && beside_itself(r))
+      return colour(r.added) == "light-colour" ? "object-colour" : "light-colour";
     if (of_statement == "output" && (rebuilds_output(restored_terms(r, vertex)) ||
                                      std::find(r.removed.begin(), r.removed.end(), "mix") != r.removed.end()))
       return "output";  // the colour put together again, or a mix() taken out

@@ -159,10 +159,7 @@ Explanation Search::run() {
   std::vector<Tried> tried;
   for (size_t s = 0; s < per_stage.size(); ++s)
     for (Repair& r : per_stage[s]) tried.push_back({s, std::move(r), -1, 0});
-  auto rank = [](const Repair& r) { return r.closer < 0 ? 0 : r.closer == 0 ? 1 : 2; };
-  std::stable_sort(tried.begin(), tried.end(), [&](const Tried& x, const Tried& y) {
-    return rank(x.repair) != rank(y.repair) ? rank(x.repair) < rank(y.repair) : x.repair.size < y.repair.size;
-  });
+  std::stable_sort(tried.begin(), tried.end(), [](const Tried& x, const Tried& y) { return likelier(x.repair, y.repair); });
   if (static_cast<int>(tried.size()) > repair_limit) tried.resize(static_cast<size_t>(repair_limit));
   for (Tried& t : tried) {
     render_edits(&t, nullptr, t.failing, t.rmse);

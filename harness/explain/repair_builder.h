@@ -2,6 +2,7 @@
 // reference's code; repairs_local.cpp: the ones that need only the student's code).
 // Private to explain/.
 #pragma once
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ class Builder {
   const Statement* reference_statement(int k) const;
   // The variable statement k assigns, as the reference names it.
   std::string assigns(int k) const;
+  // The name a global declaration holding token k declares (`const float SHININESS = 256.0;`), or "".
+  std::string global_declared(size_t k) const;
+  // Whether `name` is pow()'s exponent somewhere in the shader.
+  bool used_as_exponent(const std::string& name) const;
   std::string reference_name(const std::string& student_name) const;
   // A primary (name, member path, call, literal, bracket group) ending or starting at token k.
   bool primary_ending(size_t k, size_t& first) const;
@@ -53,11 +58,21 @@ class Builder {
   std::vector<std::string> locals_before(size_t i, const std::string& type) const;
   bool is_vec3(const std::string& name) const;
 
+  // The student's `#define NAME NUMBER` constants.
+  const std::vector<DefinedConstant>& defines() const { return defines_; }
+
  private:
   size_t limit_;
+  std::vector<DefinedConstant> defines_;
   std::vector<Repair> out_;
   std::set<std::string> seen_;
 };
+
+// Token counts (the student's names written as the reference's, `names`) and their distance:
+// the sum of the differences per token; names_distance over names alone (repair_order.cpp).
+std::map<std::string, int> token_counts(const std::string& text, const std::map<std::string, std::string>& names);
+int distance(const std::map<std::string, int>& a, const std::map<std::string, int>& b);
+int names_distance(const std::map<std::string, int>& a, const std::map<std::string, int>& b);
 
 // The call an offset sits in: "reflect", "pow-exponent" (pow's second argument), ... or "".
 std::string enclosing_call(const ShaderView& v, size_t offset);
@@ -81,6 +96,9 @@ void inverse_mutants(Builder& b);  // reversed subtraction, reflect's sign and a
 void uniform_for_constant(Builder& b);
 void unmix(Builder& b);             // mix(a, b, t) made a product or a sum
 void removals(Builder& b);          // a term, factor, call, minus or divisor too many
+void remove_statements(Builder& b); // a statement that changes a value already made (removals calls it)
+void swap_pow_arguments(Builder& b);  // (tried before the statements, as the swizzles: it says more)
+void remove_swizzles(Builder& b);   // a vec3's components reordered (tried before the statements: it says more)
 
 // Each edit inside a statement that has identical copies (the multiple-lights program's
 // light functions share their lines, and so do a student's mistakes copied with them)

@@ -7,6 +7,7 @@
 #include "explain/repair_builder.h"
 
 namespace sc {
+
 namespace repair {
 namespace {
 
@@ -58,7 +59,7 @@ std::string enclosing_call(const ShaderView& v, size_t offset) {
 }
 
 Builder::Builder(const ShaderView& student, const ShaderView* reference, size_t limit)
-    : s(student), r(reference), limit_(limit) {
+    : s(student), r(reference), limit_(limit), defines_(defined_constants(student.text())) {
   if (r) a = align(s, *r);
 }
 
@@ -79,15 +80,42 @@ bool Builder::emit_text(const std::string& op, size_t begin, size_t end, const s
   rp.replacement = replacement;
   rp.text = std::move(text);
   rp.added = std::move(added), rp.removed = std::move(removed);
-  for (size_t k = 0; k < s.tokens().size(); ++k)
+  std::string declared;  // the name a declaration the edit is in gives its value to
+  for (const DefinedConstant& d : defines_)
+    if (d.begin <= begin && end <= d.end) declared = rp.assigns = d.name;
+  for (size_t k = 0; k < s.tokens().size() && declared.empty(); ++k)
     if (s.tokens()[k].begin >= begin) {
-      rp.assigns = assigns(statement_at(k));
+      const int st = statement_at(k);
+      rp.assigns = assigns(st);
+      declared = st >= 0 ? s.statements()[static_cast<size_t>(st)].lhs : global_declared(k);
+      if (st < 0) rp.assigns = declared;
       break;
     }
   rp.inside = enclosing_call(s, begin);
+  // A value given a name first (`const float SHININESS = 256.0;`, `float e = 64.0;`) and
+  // used as pow()'s exponent is the exponent, as if it were written there.
+  if (rp.inside.empty() && !declared.empty() && used_as_exponent(declared)) rp.inside = "pow-exponent";
   rp.one_range = one_range;
   out_.push_back(std::move(rp));
   return true;
+}
+
+std::string Builder::global_declared(size_t k) const {
+  const auto& t = s.tokens();
+  int depth = 0;
+  for (size_t j = 0; j < k && j < t.size(); ++j) depth += s.is(j, "{") ? 1 : s.is(j, "}") ? -1 : 0;
+  if (depth != 0) return "";
+  size_t b = k;
+  while (b > 0 && !s.is(b - 1, ";") && !s.is(b - 1, "}")) --b;
+  for (size_t j = b; j < k && j + 1 < t.size(); ++j)
+    if (t[j].kind == Token::ident && s.is(j + 1, "=")) return t[j].text;
+  return "";
+}
+
+bool Builder::used_as_exponent(const std::string& name) const {
+  for (const Token& t : s.tokens())
+    if (t.kind == Token::ident && t.text == name && enclosing_call(s, t.begin) == "pow-exponent") return true;
+  return false;
 }
 
 int Builder::statement_at(size_t i) const {
@@ -333,6 +361,13 @@ void restore_constants(Builder& b) {
     for (const auto& [v, text] : ref)
       if (!has(mine, v) && tried.insert(v).second) b.emit_tokens("restore-constant", i, i, text);
   }
+  // The same for a constant kept in a macro (`#define SPECULAR_STRENGTH 5.0`).
+  for (const DefinedConstant& d : b.defines()) {
+    if (has(ref, std::strtod(d.value.c_str(), nullptr))) continue;
+    std::set<double> tried;
+    for (const auto& [v, text] : ref)
+      if (!has(mine, v) && tried.insert(v).second) b.emit("restore-constant", d.begin, d.end, text);
+  }
 }
 
 // layout (location = N) of an input the reference declares at another location.
@@ -483,56 +518,40 @@ void restore_calls(Builder& b) {
 
 }  // namespace repair
 
-namespace {
-
-// A shader's tokens counted, the student's local names written as the reference's.
-std::map<std::string, int> token_counts(const std::string& text, const std::map<std::string, std::string>& names) {
-  std::map<std::string, int> out;
-  for (const Token& t : tokenize(text)) {
-    auto it = names.find(t.text);
-    ++out[it == names.end() ? t.text : it->second];
-  }
-  return out;
-}
-
-int distance(const std::map<std::string, int>& a, const std::map<std::string, int>& b) {
-  int d = 0;
-  for (const auto& [k, n] : a) {
-    auto it = b.find(k);
-    d += std::abs(n - (it == b.end() ? 0 : it->second));
-  }
-  for (const auto& [k, n] : b)
-    if (!a.count(k)) d += n;
-  return d;
-}
-
-}  // namespace
+using repair::distance;
+using repair::names_distance;
+using repair::token_counts;
 
 std::vector<Repair> make_repairs(const ShaderView& student, const ShaderView* reference, size_t limit) {
   // Generated whole (up to a bound against hostile input), then ordered, then cut.
   constexpr size_t kGenerated = 4000;
   repair::Builder b(student, reference, kGenerated);
   using namespace repair;
-  for (auto op : {restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names,
+  for (auto op : {remove_swizzles, swap_pow_arguments, restore_statements, restore_loop_headers, restore_constants, restore_layouts, restore_names,
                   inverse_mutants, add_calls, add_terms, use_unused_locals, add_factors, regroup, operators,
                   matrix_orders, insert_statements, restore_calls, uniform_for_constant, unmix, removals})
     op(b);
   std::vector<Repair> out = with_copies(student, b.take());
   std::map<std::string, int> ref;
-  int before = 0;
+  int before = 0, names_before = 0;
   if (reference) {
     ref = token_counts(reference->text(), {});
-    before = distance(token_counts(student.text(), b.a.to_reference), ref);
+    const auto mine = token_counts(student.text(), b.a.to_reference);
+    before = distance(mine, ref);
+    names_before = names_distance(mine, ref);
   }
-  for (Repair& r : out) {
+  for (size_t i = 0; i < out.size(); ++i) {
+    Repair& r = out[i];
     r.size = static_cast<int>(tokenize(student.text().substr(r.begin, r.end - r.begin)).size() +
                               tokenize(r.replacement).size());
-    if (reference) r.closer = distance(token_counts(r.text, b.a.to_reference), ref) - before;
+    if (!reference) continue;
+    const auto edited = token_counts(r.text, b.a.to_reference);
+    r.closer = distance(edited, ref) - before;
+    // An edit made in every copy of a statement (right after the same edit of the first copy,
+    // with_copies) ties with that one: the copy alone is still tried first.
+    r.names_closer = !r.copies.empty() && i > 0 ? out[i - 1].names_closer : names_distance(edited, ref) - names_before;
   }
-  auto rank = [](const Repair& r) { return r.closer < 0 ? 0 : r.closer == 0 ? 1 : 2; };
-  std::stable_sort(out.begin(), out.end(), [&](const Repair& x, const Repair& y) {
-    return rank(x) != rank(y) ? rank(x) < rank(y) : x.size < y.size;
-  });
+  std::stable_sort(out.begin(), out.end(), likelier);
   if (out.size() > limit) out.resize(limit);
   return out;
 }

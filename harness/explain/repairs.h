@@ -41,7 +41,20 @@ struct Repair {
   bool reused = false;  // add-factor: the colour is one the student's shader already multiplies in elsewhere
   int size = 0;     // tokens taken out plus tokens put in: a student's slip is a small edit
   int closer = 0;   // change of the token distance to the reference (< 0: the edit brings it nearer)
+  int names_closer = 0;  // the same over names alone (objectColor taken out, not lightColor put in its place)
 };
+
+// The order repairs are tried in: those that bring the code nearer the reference, then those
+// that leave it as near, then the rest; within each the smaller edit, then the one whose
+// names come nearer the reference's.
+bool likelier(const Repair& x, const Repair& y);
+
+// `#define NAME NUMBER` in a shader: the name, and the number with its byte range.
+struct DefinedConstant {
+  std::string name, value;
+  size_t begin = 0, end = 0;
+};
+std::vector<DefinedConstant> defined_constants(const std::string& text);
 
 // Every distinct repair of `student` (none equal to it or to each other), most likely
 // first: those that bring the shader nearer to the reference before those that take it

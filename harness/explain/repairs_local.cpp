@@ -100,6 +100,27 @@ bool reference_has(const Builder& b, const char* word) {
 
 }  // namespace
 
+// The name the reference hands reflect() as argument n (`lightDir` of `reflect(-lightDir, norm)`),
+// else `fallback`.
+std::string reflect_argument(const Builder& b, size_t n, const std::string& fallback) {
+  if (!b.r) return fallback;
+  const ShaderView& r = *b.r;
+  for (size_t i = 0; i + 1 < r.tokens().size(); ++i) {
+    if (!r.is(i, "reflect") || !r.is(i + 1, "(")) continue;
+    const size_t close = r.close_of(i + 1);
+    if (close >= r.tokens().size()) return fallback;
+    size_t depth = 0, arg = 0;
+    for (size_t k = i + 2; k < close; ++k) {
+      if (r.is(k, "(")) ++depth;
+      if (r.is(k, ")")) --depth;
+      if (depth == 0 && r.is(k, ",")) ++arg;
+      else if (arg == n && r.tokens()[k].kind == Token::ident) return r.tokens()[k].text;
+    }
+    return fallback;
+  }
+  return fallback;
+}
+
 void add_calls(Builder& b) {
   const auto& t = b.s.tokens();
   std::set<std::string> directions;  // locals handed to dot() or reflect()
@@ -111,11 +132,22 @@ void add_calls(Builder& b) {
                                                          (b.s.is(i - 2, "max") || b.s.is(i - 2, "clamp"))))
       b.emit_tokens("add-call", i, close, "max(" + b.s.source(i, close) + ", 0.0)", {"max"}, {});
     if (!reference_has(b, "normalize")) continue;
-    for (auto [f, l] : b.split(i + 2, close - 1, ",")) {
+    const auto args = b.split(i + 2, close - 1, ",");
+    for (size_t n = 0; n < args.size(); ++n) {
+      const auto [f, l] = args[n];
       size_t from = b.s.is(f, "-") ? f + 1 : f;
       if (b.s.is(from, "normalize")) continue;
       if (from == l && b.s.locals().count(t[from].text)) directions.insert(t[from].text);
-      b.emit_tokens("add-call", from, l, "normalize(" + b.s.source(from, l) + ")", {"normalize"}, {});
+      // The direction made unit length, as the reference names it (for the term); a name of
+      // the student's own in reflect() by the reference's argument in its place.
+      std::vector<std::string> added = {"normalize"};
+      if (from == l && t[from].kind == Token::ident) {
+        std::string name = b.reference_name(t[from].text);
+        if (name == t[from].text && b.s.is(i, "reflect") && !(b.r && b.r->declared(name)))
+          name = reflect_argument(b, n, name);
+        added.push_back(name);
+      }
+      b.emit_tokens("add-call", from, l, "normalize(" + b.s.source(from, l) + ")", added, {});
     }
   }
   for (const Statement& s : b.s.statements())
@@ -353,6 +385,55 @@ void unmix(Builder& b) {
   }
 }
 
+// A statement too many: one that changes a value already made (`result *= objectColor;`,
+// `diff *= diff;`, `viewDir = -viewDir;`) where the reference has no such statement.
+void remove_statements(Builder& b) {
+  const auto& st = b.s.statements();
+  std::map<std::string, int> theirs;  // statements per assigned name, the reference's
+  if (b.r)
+    for (const Statement& x : b.r->statements()) ++theirs[x.lhs];
+  std::set<std::string> assigned;
+  for (size_t k = 0; k < st.size(); ++k) {
+    const Statement& x = st[k];
+    const bool again = !x.lhs.empty() && x.type.empty() && (x.op != "=" || assigned.count(x.lhs));
+    if (!x.lhs.empty()) assigned.insert(x.lhs);
+    if (!again || !x.has_rhs()) continue;
+    int mine = 0;
+    for (const Statement& y : st) mine += y.lhs == x.lhs;
+    if (b.r && mine <= theirs[b.reference_name(x.lhs)]) continue;  // the reference makes it in as many steps
+    std::set<std::string> gone = b.s.names_in(x.rhs_first, x.rhs_last);
+    b.emit_tokens("remove-statement", x.first, x.last, "", {}, std::vector<std::string>(gone.begin(), gone.end()));
+  }
+}
+
+// pow()'s base and exponent exchanged (`pow(32.0, cosAlpha)`).
+void swap_pow_arguments(Builder& b) {
+  const auto& t = b.s.tokens();
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!b.s.is(i, "pow") || !b.s.is(i + 1, "(")) continue;
+    const size_t close = b.s.close_of(i + 1);
+    if (close >= t.size()) continue;
+    const auto args = b.split(i + 2, close - 1, ",");
+    if (args.size() != 2) continue;
+    b.emit_tokens("swap-arguments", i + 2, close - 1,
+                  b.s.source(args[1].first, args[1].second) + ", " + b.s.source(args[0].first, args[0].second),
+                  {"pow"}, {});
+  }
+}
+
+// A vec3's components reordered (`objectColor.bgr`, `aNormal.xzy`): the swizzle taken out.
+void remove_swizzles(Builder& b) {
+  const auto& t = b.s.tokens();
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (t[i].kind != Token::ident || !b.s.is(i + 1, ".") || t[i + 2].kind != Token::ident) continue;
+    const std::string& sw = t[i + 2].text;
+    if (sw.size() != 3 || sw == "xyz" || sw == "rgb" || sw == "stp" || !b.is_vec3(t[i].text) ||
+        sw.find_first_not_of("xyzrgbstp") != std::string::npos || (i > 0 && b.s.is(i - 1, ".")))
+      continue;
+    b.emit_tokens("remove-swizzle", i, i + 2, t[i].text, {}, {b.reference_name(t[i].text)});
+  }
+}
+
 // One term, factor, call, minus or divisor too many (the mutator's drop operators,
 // applied to the student's code); with a reference, only what its statement lacks.
 void removals(Builder& b) {
@@ -382,6 +463,7 @@ void removals(Builder& b) {
     }
     b.emit(op->second, m.begin, m.end, m.after, {}, std::vector<std::string>(gone.begin(), gone.end()));
   }
+  remove_statements(b);
   for (size_t i = 1; i + 1 < t.size(); ++i) {
     const bool unary = b.s.is(i, "-") && (t[i - 1].kind == Token::punct && !b.s.is(i - 1, ")") && !b.s.is(i - 1, "]"));
     size_t last;

@@ -11,9 +11,9 @@ foreach(t verify_golden verify_golden_chapters mutate corpus sweep_smoke explain
   set_tests_properties(accuracy.${t} PROPERTIES ENVIRONMENT "${ACC_ENV}" TIMEOUT 300)
 endforeach()
 # The shipped suites now hold the three chapters after Materials: their mutants take minutes;
-# the hand-written corpus has twice the items (issue 18): ~5 minutes on 2 loaded cores.
+# the hand-written corpus has twice the items (issue 18), and 96 more since: ~8 minutes on 2 loaded cores.
 set_tests_properties(accuracy.mutate PROPERTIES TIMEOUT 1200)
-set_tests_properties(accuracy.corpus PROPERTIES TIMEOUT 900)
+set_tests_properties(accuracy.corpus PROPERTIES TIMEOUT 1500)
 set_tests_properties(accuracy.explain_determinism PROPERTIES TIMEOUT 900)
 # run --explain (both stages, one stage, --watch) and grade name the student's line.
 add_test(NAME accuracy.explain_paths COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/explain_paths.py)
@@ -28,4 +28,4 @@ set(EXPLAIN_ACCURACY python3 ${CMAKE_CURRENT_SOURCE_DIR}/explain_accuracy.py
     --engine $<TARGET_FILE:shadercheck-engine> --source-dir ${CMAKE_SOURCE_DIR} -j 2)
 add_test(NAME accuracy.explain_own_sample COMMAND ${EXPLAIN_ACCURACY} --corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
          --every 4 --min-right-first 0.9 --max-wrong-sure 0 --require-located)
-set_tests_properties(accuracy.explain_own_sample PROPERTIES ENVIRONMENT "${ACC_ENV}" TIMEOUT 900)
+set_tests_properties(accuracy.explain_own_sample PROPERTIES ENVIRONMENT "${ACC_ENV}" TIMEOUT 1800)

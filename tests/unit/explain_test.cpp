@@ -5,6 +5,7 @@
 // explain_accuracy.py).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
 #include <regex>
 #include <string>
@@ -205,6 +206,56 @@ TEST(RepairTerms, TheColourThatBelongs) {
   EXPECT_EQ(terms_of_fix("basic_lighting.frag", dotted, false, dot_fixed), Terms{"light-direction"});
 }
 
+// The phrase of the repair of `student` that gives `fixed` ("none" when no repair does).
+std::string phrase_of_fix(const std::string& shader, const std::string& student, const std::string& fixed) {
+  ShaderView s(student), r(shipped(shader));
+  const auto rs = make_repairs(s, &r, 1000);
+  const Repair* rp = find_text(rs, fixed);
+  return rp ? edit_phrase(student, *rp, "here") : "none";
+}
+
+// Mistakes written in forms of the students' own: a swizzle, a statement too many, a constant
+// kept in a macro, pow()'s arguments exchanged, a colour doubled.
+TEST(RepairTerms, MistakesInTheStudentsOwnForms) {
+  const std::string ref21 = shipped("basic_lighting.frag"), ref22 = shipped("specular.frag");
+  // The object's colour with its components reordered.
+  const std::string bgr = mistake("basic_lighting.frag", "diffuse) * objectColor", "diffuse) * objectColor.bgr");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", bgr, false), Terms{"object-colour"});
+  EXPECT_EQ(phrase_of_fix("basic_lighting.frag", bgr, ref21), "`objectColor.bgr` here; with `objectColor`");
+  // A statement too many: the diffuse factor squared, the object's colour multiplied in twice
+  // (the edit takes out the statement, leaving its line's spaces).
+  auto without = [](std::string t, const std::string& part) { return t.replace(t.find(part), part.size(), ""); };
+  const std::string squared = mistake("basic_lighting.frag", "    vec3 diffuse =", "    diff *= diff;\n    vec3 diffuse =");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", squared, false, without(squared, "diff *= diff;")), Terms{"diffuse"});
+  EXPECT_EQ(phrase_of_fix("basic_lighting.frag", squared, without(squared, "diff *= diff;")),
+            "`diff *= diff;` here is one too many; without it");
+  const std::string twice = mistake("basic_lighting.frag", "    FragColor =", "    result *= objectColor;\n    FragColor =");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", twice, false, without(twice, "result *= objectColor;")),
+            Terms{"object-colour"});
+  // objectColor beside lightColor in the diffuse term: swapped for lightColor it doubles the
+  // light, so the one too many is the object's colour.
+  const std::string beside = mistake("basic_lighting.frag", "diff * lightColor;", "diff * lightColor * objectColor;");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", beside, false,
+                         mistake("basic_lighting.frag", "diff * lightColor;", "diff * lightColor * lightColor;")),
+            Terms{"object-colour"});
+  // The specular strength kept in a macro, wrong there.
+  std::string defined = without(ref22, "    float specularStrength = 0.5;\n");
+  defined.replace(defined.find("specularStrength * spec"), 16, "SPECULAR_STRENGTH");
+  auto with_define = [&](const char* value) {
+    std::string t = defined;
+    t.insert(t.find("void main"), std::string("#define SPECULAR_STRENGTH ") + value + "\n");
+    return t;
+  };
+  EXPECT_EQ(terms_of_fix("specular.frag", with_define("5.0"), false, with_define("0.5")), Terms{"specular"});
+  EXPECT_EQ(phrase_of_fix("specular.frag", with_define("5.0"), with_define("0.5")), "`5.0` here; with `0.5`");
+  // pow()'s base and exponent exchanged: the shininess.
+  const std::string swapped = mistake("specular.frag", "pow(max(dot(viewDir, reflectDir), 0.0), 32.0)",
+                                      "pow(32.0, max(dot(viewDir, reflectDir), 0.0))");
+  EXPECT_EQ(terms_of_fix("specular.frag", swapped, false), Terms{"shininess"});
+  EXPECT_EQ(phrase_of_fix("specular.frag", swapped, ref22),
+            "`32.0, max(dot(viewDir, reflectDir), 0.0)` here; with `max(dot(viewDir, reflectDir), 0.0), 32.0`");
+}
+
 TEST(RepairTerms, TheVertexShadersNormalIsNormal) {
   // The view matrix in the normal's statement: the matrices of the position, but the normal is wrong.
   const std::string view_normal = mistake("materials.vert", "mat3(transpose(inverse(model)))", "mat3(view)");
@@ -321,6 +372,54 @@ void main() {
     EXPECT_NE(repair_term(x, false), "lights") << x.op;
   }
   EXPECT_TRUE(found);
+}
+
+// An exponent given a name first, globally (`const float SHININESS = 256.0;`) or in a local
+// (`float e = 256.0;`), is the shininess wherever pow() uses it; it read "output" (a global
+// declaration is no statement of main's, and `e` names no term).
+TEST(Repairs, NamedExponentIsTheShininess) {
+  const std::string ref_text = shipped("specular.frag");
+  const std::string body = R"(
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 lightPos;
+uniform vec3 viewPos;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+DECL
+void main() {
+    LOCAL
+    vec3 norm = normalize(Normal);
+    vec3 lightDir = normalize(lightPos - FragPos);
+    vec3 viewDir = normalize(viewPos - FragPos);
+    vec3 reflectDir = reflect(-lightDir, norm);
+    float spec = pow(max(dot(viewDir, reflectDir), 0.0), NAME);
+    vec3 result = (0.1 * lightColor + max(dot(norm, lightDir), 0.0) * lightColor + 0.5 * spec * lightColor) * objectColor;
+    FragColor = vec4(result, 1.0);
+}
+)";
+  auto student = [&](const std::string& decl, const std::string& local, const std::string& name) {
+    std::string t = "#version 330 core" + body;
+    t.replace(t.find("DECL"), 4, decl);
+    t.replace(t.find("LOCAL"), 5, local);
+    t.replace(t.find("NAME"), 4, name);
+    return t;
+  };
+  ShaderView r(ref_text);
+  for (const auto& [decl, local, name] : std::vector<std::array<std::string, 3>>{
+           {"const float SHININESS = 256.0;", "", "SHININESS"}, {"", "float e = 256.0;", "e"}}) {
+    const std::string text = student(decl, local, name);
+    ShaderView s(text);
+    const size_t at = text.find("256.0");
+    bool found = false;
+    for (const Repair& x : make_repairs(s, &r, 150)) {
+      if (x.begin != at || x.replacement.find("32") != 0) continue;
+      found = true;
+      EXPECT_EQ(repair_term(x, false), "shininess") << name << " " << x.op;
+    }
+    EXPECT_TRUE(found) << name;
+  }
 }
 
 // Every quote a note makes of a repair of a shipped shader's mutant has balanced
