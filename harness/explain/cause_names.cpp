@@ -70,6 +70,24 @@ int light_calls(const std::string& text) {
   return n;
 }
 
+// The lighting term an accumulation the edit sits in adds (`color += 0.5 * spec * lightColor;`
+// adds the specular term), by the names left in it after the edit; "" when the statement is no
+// `+=` or names no term.
+std::string accumulated_term(const Repair& r) {
+  const std::vector<Token> t = tokenize(r.text);
+  size_t k = 0;
+  while (k < t.size() && t[k].end <= r.begin) ++k;
+  size_t first = k;
+  while (first > 0 && t[first - 1].text != ";" && t[first - 1].text != "{" && t[first - 1].text != "}") --first;
+  if (first + 1 >= t.size() || t[first + 1].text != "+=") return "";
+  for (size_t j = first + 2; j < t.size() && t[j].text != ";"; ++j) {
+    if (t[j].kind != Token::ident) continue;
+    const std::string term = term_of_name(t[j].text);
+    if (term == "ambient" || term == "diffuse" || term == "specular") return term;
+  }
+  return "";
+}
+
 // Whether the name a repair puts in is multiplied by itself there (`lightColor * lightColor`).
 bool beside_itself(const Repair& r) {
   const std::vector<Token> t = tokenize(r.text);
@@ -477,6 +495,13 @@ std::string repair_term(const Repair& r, bool vertex) {
       const std::string t = term_of_name(r.added[0]);
       if (t == "ambient" || t == "diffuse" || t == "specular" || t == "shininess") return t;
     }
+    // What was wrapped around a colour taken off (`vec3(1.0) - objectColor` -> `objectColor`): that colour.
+    if ((r.op == "restore-statement" || r.op == "restore-call") && r.added.empty() &&
+        is_colour(term_of_name(r.replacement)))
+      return term_of_name(r.replacement);
+    // A factor too many in a term the student adds up in one variable (`color += 0.5 * spec *
+    // diff * lightColor;`): that term, not the variable's.
+    if (r.op == "remove-factor" && !accumulated_term(r).empty()) return accumulated_term(r);
     // Only the exponent taken out (`pow(spec, SHININESS)` -> `spec`): the shininess, applied twice.
     if ((r.op == "restore-statement" || r.op == "restore-call") && r.added.empty() && !r.removed.empty() &&
         first_term(r.removed) == "shininess")
@@ -538,6 +563,7 @@ std::string repair_term(const Repair& r, bool vertex) {
     const std::string t = first_term(r.added);
     return t.empty() ? fallback : t;
   }
+  if (r.op == "restore-constant" && !accumulated_term(r).empty()) return accumulated_term(r);
   if (r.op == "add-call" && !r.added.empty() && r.added[0] == "normalize") {
     // The direction that was not unit length.
     const std::string t = term_of_name(r.replacement.substr(10, r.replacement.size() - 11));

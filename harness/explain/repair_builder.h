@@ -44,6 +44,8 @@ class Builder {
   std::string assigns(int k) const;
   // The name a global declaration holding token k declares (`const float SHININESS = 256.0;`), or "".
   std::string global_declared(size_t k) const;
+  // The name of the function whose body holds token k (`reflectOwn`), or "".
+  std::string function_at(size_t k) const;
   // Whether `name` is pow()'s exponent somewhere in the shader.
   bool used_as_exponent(const std::string& name) const;
   std::string reference_name(const std::string& student_name) const;

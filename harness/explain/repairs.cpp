@@ -89,6 +89,11 @@ bool Builder::emit_text(const std::string& op, size_t begin, size_t end, const s
       rp.assigns = assigns(st);
       declared = st >= 0 ? s.statements()[static_cast<size_t>(st)].lhs : global_declared(k);
       if (st < 0) rp.assigns = declared;
+      // What a function returns is what the function is for (`return 2.0 * nl * N - L;` in
+      // `vec3 reflectOwn(...)` is the reflection).
+      size_t from = k;
+      while (from > 0 && !s.is(from - 1, ";") && !s.is(from - 1, "{") && !s.is(from - 1, "}")) --from;
+      if (rp.assigns.empty() && s.is(from, "return")) rp.assigns = function_at(k);
       break;
     }
   rp.inside = enclosing_call(s, begin);
@@ -109,6 +114,20 @@ std::string Builder::global_declared(size_t k) const {
   while (b > 0 && !s.is(b - 1, ";") && !s.is(b - 1, "}")) --b;
   for (size_t j = b; j < k && j + 1 < t.size(); ++j)
     if (t[j].kind == Token::ident && s.is(j + 1, "=")) return t[j].text;
+  return "";
+}
+
+std::string Builder::function_at(size_t k) const {
+  const auto& t = s.tokens();
+  int depth = 0;
+  for (size_t j = k; j-- > 0;) {
+    if (s.is(j, "}")) ++depth;
+    if (!s.is(j, "{")) continue;
+    if (depth-- > 0) continue;
+    if (j == 0 || !s.is(j - 1, ")")) return "";
+    const size_t open = s.open_of(j - 1);
+    return open > 0 && open < t.size() && t[open - 1].kind == Token::ident ? t[open - 1].text : "";
+  }
   return "";
 }
 

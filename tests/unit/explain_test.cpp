@@ -248,6 +248,26 @@ TEST(RepairTerms, MistakesInTheStudentsOwnForms) {
   };
   EXPECT_EQ(terms_of_fix("specular.frag", with_define("5.0"), false, with_define("0.5")), Terms{"specular"});
   EXPECT_EQ(phrase_of_fix("specular.frag", with_define("5.0"), with_define("0.5")), "`5.0` here; with `0.5`");
+  // What was wrapped around the object's colour taken off: the object's colour.
+  const std::string wrapped = mistake("basic_lighting.frag", "diffuse) * objectColor", "diffuse) * (vec3(1.0) - objectColor)");
+  EXPECT_EQ(terms_of_fix("basic_lighting.frag", wrapped, false), Terms{"object-colour"});
+  // A factor too many in a term added up in one variable: that term, not the variable's.
+  const std::string summed = mistake("specular.frag", "    vec3 result = (ambient + diffuse + specular) * objectColor;",
+                                     "    vec3 result = ambient + diffuse;\n    result += 0.5 * spec * diff * lightColor;\n"
+                                     "    result *= objectColor;");
+  EXPECT_EQ(terms_of_fix("specular.frag", summed, false,
+                         mistake("specular.frag", "    vec3 result = (ambient + diffuse + specular) * objectColor;",
+                                 "    vec3 result = ambient + diffuse;\n    result += 0.5 * spec * lightColor;\n"
+                                 "    result *= objectColor;")),
+            Terms{"specular"});
+  // A reflect() of the student's own: what its return statement gets wrong is the reflection.
+  auto replaced = [](std::string t, const std::string& from, const std::string& to) {
+    return t.replace(t.find(from), from.size(), to);
+  };
+  const std::string own =
+      replaced(mistake("specular.frag", "reflect(-lightDir, norm)", "reflectOwn(lightDir, norm)"), "void main",
+               "vec3 reflectOwn(vec3 l, vec3 n) {\n    return 2.0 * dot(n, l) * n - l * 2.0;\n}\nvoid main");
+  EXPECT_EQ(terms_of_fix("specular.frag", own, false, replaced(own, "- l * 2.0", "- l")), Terms{"reflection"});
   // pow()'s base and exponent exchanged: the shininess.
   const std::string swapped = mistake("specular.frag", "pow(max(dot(viewDir, reflectDir), 0.0), 32.0)",
                                       "pow(32.0, max(dot(viewDir, reflectDir), 0.0))");

@@ -1,0 +1,20 @@
+#version 330 core
+// cause: position
+layout (location = 0) in vec3 aPos;
+layout (location = 1) in vec3 aNormal;
+
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 projection;
+
+out vec3 FragPos;
+out vec3 Normal;
+
+void main()
+{
+    gl_Position = projection * view * model * vec4(aPos, 1.0);
+    vec3 objectPos = vec3(model[3]);             // where the cube is in the world
+    FragPos = vec3(model * vec4(aPos, 1.0));
+    FragPos += objectPos;                        // local -> world
+    Normal = aNormal;
+}
