@@ -22,7 +22,7 @@ set_tests_properties(accuracy.explain_paths PROPERTIES ENVIRONMENT "${ACC_ENV}" 
 # stages, run with the mistaken stage, grade. The suite checks a fixed quarter of the own corpus
 # (tests/accuracy/corpus, which the explainer was improved on: every 4th item by name) against the
 # own corpus's bar: 90 % right first in each way, no wrong cause named alone, every named cause at a
-# line of the student's own file. The full own and blind figures are measurements, not tests (~7 and
+# line of the student's own file. The full own and blind figures are measurements, not tests (~13 and
 # ~11 minutes on 2 cores, three times over in CI): scripts/measure-explain makes them.
 set(EXPLAIN_ACCURACY python3 ${CMAKE_CURRENT_SOURCE_DIR}/explain_accuracy.py
     --engine $<TARGET_FILE:shadercheck-engine> --source-dir ${CMAKE_SOURCE_DIR} -j 2)
