@@ -66,6 +66,8 @@ class Builder {
  private:
   size_t limit_;
   std::vector<DefinedConstant> defines_;
+  mutable bool exponents_made_ = false;  // used_as_exponent's names, made on first use
+  mutable std::set<std::string> exponents_;
   std::vector<Repair> out_;
   std::set<std::string> seen_;
 };
@@ -99,8 +101,10 @@ void uniform_for_constant(Builder& b);
 void unmix(Builder& b);             // mix(a, b, t) made a product or a sum
 void removals(Builder& b);          // a term, factor, call, minus or divisor too many
 void remove_statements(Builder& b); // a statement that changes a value already made (removals calls it)
-void swap_pow_arguments(Builder& b);  // (tried before the statements, as the swizzles: it says more)
-void remove_swizzles(Builder& b);   // a vec3's components reordered (tried before the statements: it says more)
+// Tried before the statements: where one of these and a statement put back make the same text,
+// these say what the mistake is.
+void swap_pow_arguments(Builder& b);  // pow()'s base and exponent exchanged
+void remove_swizzles(Builder& b);     // a vec3's components reordered
 
 // Each edit inside a statement that has identical copies (the multiple-lights program's
 // light functions share their lines, and so do a student's mistakes copied with them)

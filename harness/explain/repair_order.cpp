@@ -11,7 +11,7 @@ namespace sc {
 
 std::vector<DefinedConstant> defined_constants(const std::string& text) {
   std::vector<DefinedConstant> out;
-  if (text.find("#") == std::string::npos) return out;
+  if (text.find("define") == std::string::npos) return out;  // most shaders: no lexing again
   const glsl::LexedText lexed = glsl::lex(text);
   for (const glsl::Directive& d : lexed.directives) {
     if (d.name != "define" || d.last != d.first + 4) continue;  // '#', define, NAME, NUMBER

@@ -132,9 +132,19 @@ std::string Builder::function_at(size_t k) const {
 }
 
 bool Builder::used_as_exponent(const std::string& name) const {
-  for (const Token& t : s.tokens())
-    if (t.kind == Token::ident && t.text == name && enclosing_call(s, t.begin) == "pow-exponent") return true;
-  return false;
+  if (!exponents_made_) {  // once: a name that is the whole of some pow()'s second argument
+    exponents_made_ = true;
+    const auto& t = s.tokens();
+    for (size_t i = 0; i + 1 < t.size(); ++i) {
+      if (!s.is(i, "pow") || !s.is(i + 1, "(")) continue;
+      const size_t close = s.close_of(i + 1);
+      if (close >= t.size()) continue;
+      const auto args = split(i + 2, close - 1, ",");
+      if (args.size() == 2 && args[1].first == args[1].second && t[args[1].first].kind == Token::ident)
+        exponents_.insert(t[args[1].first].text);
+    }
+  }
+  return exponents_.count(name) > 0;
 }
 
 int Builder::statement_at(size_t i) const {
