@@ -357,19 +357,21 @@ TEST(Repairs, LightLeftOutOfTheSumIsPutBackAndNamedLights) {
   EXPECT_EQ(student.substr(0, quoted.begin) + quoted.replacement + student.substr(quoted.end), ref_text);
 }
 
-// A one-light shader whose Phong model sits in a helper `calcLight(...)`, called once: a wrong
-// argument there is not "the lights" (that term is for shaders that sum several lights).
-TEST(Repairs, OneLightHelperFunctionIsNotTheLights) {
-  const std::string ref_text = shipped("specular.frag");
-  const std::string right = R"(#version 330 core
-out vec4 FragColor;
+// The specular example's inputs, output and uniforms: the head of the students' shaders below.
+const char* kSpecularInterface = R"(out vec4 FragColor;
 in vec3 Normal;
 in vec3 FragPos;
 uniform vec3 lightPos;
 uniform vec3 viewPos;
 uniform vec3 lightColor;
 uniform vec3 objectColor;
-vec3 calcLight(vec3 source, vec3 norm) {
+)";
+
+// A one-light shader whose Phong model sits in a helper `calcLight(...)`, called once: a wrong
+// argument there is not "the lights" (that term is for shaders that sum several lights).
+TEST(Repairs, OneLightHelperFunctionIsNotTheLights) {
+  const std::string ref_text = shipped("specular.frag");
+  const std::string right = std::string("#version 330 core\n") + kSpecularInterface + R"(vec3 calcLight(vec3 source, vec3 norm) {
     vec3 ambient = 0.1 * lightColor;
     vec3 lightDir = normalize(source - FragPos);
     vec3 diffuse = max(dot(norm, lightDir), 0.0) * lightColor;
@@ -399,15 +401,7 @@ void main() {
 // declaration is no statement of main's, and `e` names no term).
 TEST(Repairs, NamedExponentIsTheShininess) {
   const std::string ref_text = shipped("specular.frag");
-  const std::string body = R"(
-out vec4 FragColor;
-in vec3 Normal;
-in vec3 FragPos;
-uniform vec3 lightPos;
-uniform vec3 viewPos;
-uniform vec3 lightColor;
-uniform vec3 objectColor;
-DECL
+  const std::string body = std::string("\n") + kSpecularInterface + R"(DECL
 void main() {
     LOCAL
     vec3 norm = normalize(Normal);
