@@ -11,6 +11,7 @@ add_library(sc_explain STATIC
   repairs.cpp
   repairs_local.cpp
   repair_order.cpp
+  second_view.cpp
   shader_view.cpp)
 target_include_directories(sc_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sc_explain PUBLIC sc_run sc_accuracy)

@@ -465,11 +465,15 @@ std::string repair_term(const Repair& r, bool vertex) {
   }
   if (r.op == "restore-loop") return "lights";  // the chapters' one loop is over the point lights
   if (r.inside == "reflect" && !r.added.empty()) {
-    // The light's position for its direction in reflect(): the light direction.
-    bool light = true;
+    // The light's position (or its vector unnormalised, with FragPos) for its direction in
+    // reflect(): the light direction.
+    int light = 0, other = 0;
     for (const auto* names : {&r.added, &r.removed})
-      for (const std::string& n : *names) light = light && term_of_name(n) == "light-direction";
-    if (light) return "light-direction";
+      for (const std::string& n : *names) {
+        const std::string t = term_of_name(n);
+        light += t == "light-direction", other += !t.empty() && t != "light-direction" && t != "position";
+      }
+    if (light > 0 && other == 0) return "light-direction";
   }
   if (r.op == "negate" || r.op == "swap-arguments" || r.inside == "reflect") return "reflection";
   if (r.op == "rename") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <memory>
 
 #include "core/rule_ids.h"
@@ -10,6 +11,7 @@
 #include "explain/cause_names.h"
 #include "explain/mutant_match.h"
 #include "explain/repairs.h"
+#include "explain/second_view.h"
 #include "explain/shader_view.h"
 #include "run/draw_case.h"
 #include "run/golden_match.h"
@@ -48,11 +50,17 @@ class Search {
   Explanation run();
 
  private:
-  // Draws the case with the student's stages, `texts[s]` replacing stage s's text when set.
-  bool draw(const std::string* vertex_text, const std::string* fragment_text, Image& out);
+  // Draws `spec` with the student's stages, the texts given replacing theirs.
+  bool draw(const CaseSpec& spec, const std::string* vertex_text, const std::string* fragment_text, Image& out);
+  // The student's texts with edit a (and b) made: null for a stage no edit changes.
+  bool edited_texts(const Tried* a, const Tried* b, std::string (&texts)[2], const std::string*& vt,
+                    const std::string*& ft) const;
   // Failing pixels against the expected image (0: it passes; -1: not comparable), and the RMSE.
   long failing(const Image& img, double& rmse) const;
   bool render_edits(const Tried* a, const Tried* b, long& fails, double& rmse);
+  // An edit that passes in the case's view passes seen from elsewhere too (second_view.h),
+  // against the reference's renders there.
+  bool holds_in_second_view(const Tried* a, const Tried* b);
 
   Cause cause_of(const Tried& t) const;
   bool explain_by_mutants(Explanation& e, std::string& closest);
@@ -65,9 +73,17 @@ class Search {
   const Image* expected_ = nullptr;
   int rendered_ = 0;
   int max_candidates_ = 0;  // for these shaders (explain_candidates)
+  // The other views (second_view.h) and the reference's render in each, drawn when the
+  // first edit passes.
+  struct Elsewhere {
+    CaseSpec spec;
+    Image reference;
+    bool drawn = false;
+  };
+  std::vector<Elsewhere> others_;
 };
 
-bool Search::draw(const std::string* vtext, const std::string* ftext, Image& out) {
+bool Search::draw(const CaseSpec& spec, const std::string* vtext, const std::string* ftext, Image& out) {
   ShaderSource vs, fs;
   MainSources ms;
   for (const Stage& st : stages_) {
@@ -77,8 +93,7 @@ bool Search::draw(const std::string* vtext, const std::string* ftext, Image& out
     (st.vertex ? ms.vertex : ms.fragment) = &src;
   }
   CaseResult r;
-  ++rendered_;
-  return draw_case(renderer_, *in_.reference, ms, out, r);
+  return draw_case(renderer_, spec, ms, out, r);
 }
 
 long Search::failing(const Image& img, double& rmse) const {
@@ -89,8 +104,8 @@ long Search::failing(const Image& img, double& rmse) const {
   return std::max(1L, m.comparison.metrics.failing_pixels);
 }
 
-bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& rmse) {
-  std::string texts[2];
+bool Search::edited_texts(const Tried* a, const Tried* b, std::string (&texts)[2], const std::string*& vt,
+                          const std::string*& ft) const {
   for (size_t s = 0; s < stages_.size(); ++s) {
     texts[s] = stages_[s].student->text;
     const Tried* mine[2] = {a && a->stage == s ? a : nullptr, b && b->stage == s ? b : nullptr};
@@ -100,11 +115,43 @@ bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& r
       texts[s] = (mine[0] ? mine[0] : mine[1])->repair.text;
     }
   }
-  const std::string *vt = nullptr, *ft = nullptr;
+  vt = ft = nullptr;
   for (size_t s = 0; s < stages_.size(); ++s) (stages_[s].vertex ? vt : ft) = &texts[s];
+  return true;
+}
+
+bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& rmse) {
+  std::string texts[2];
+  const std::string *vt = nullptr, *ft = nullptr;
+  if (!edited_texts(a, b, texts, vt, ft)) return false;
   Image img;
-  if (!draw(vt, ft, img)) return fails = -1, true;
+  ++rendered_;
+  if (!draw(*in_.reference, vt, ft, img)) return fails = -1, true;
   fails = failing(img, rmse);
+  return true;
+}
+
+bool Search::holds_in_second_view(const Tried* a, const Tried* b) {
+  if (!have_ref_) return true;  // nothing to look from elsewhere with
+  if (others_.empty())
+    for (size_t k = 0; k <= std::size(kOtherViews); ++k) {
+      others_.push_back({k < std::size(kOtherViews) ? other_view(*in_.reference, kOtherViews[k])
+                                                    : highlight_view(*in_.reference),
+                         Image(), false});
+      CaseResult scratch;
+      others_.back().drawn = draw_case(renderer_, others_.back().spec, MainSources{}, others_.back().reference, scratch);
+    }
+  std::string texts[2];
+  const std::string *vt = nullptr, *ft = nullptr;
+  if (!edited_texts(a, b, texts, vt, ft)) return true;
+  for (const Elsewhere& o : others_) {
+    Image img;
+    if (!o.drawn || !draw(o.spec, vt, ft, img)) continue;
+    const GoldenMatch m = match_images({ExpectedImage{&o.reference, false}}, img, in_.reference->tolerance);
+    if (std::getenv("SHADERCHECK_EXPLAIN_DEBUG"))
+      std::fprintf(stderr, "seen from elsewhere: failing %ld\n", m.comparison.metrics.failing_pixels);
+    if (m.verdict != Verdict::pass) return false;
+  }
   return true;
 }
 
@@ -161,27 +208,39 @@ Explanation Search::run() {
     for (Repair& r : per_stage[s]) tried.push_back({s, std::move(r), -1, 0});
   std::stable_sort(tried.begin(), tried.end(), [](const Tried& x, const Tried& y) { return likelier(x.repair, y.repair); });
   if (static_cast<int>(tried.size()) > repair_limit) tried.resize(static_cast<size_t>(repair_limit));
+  // The first edit that passes here and seen from elsewhere. One that passes here alone is
+  // a second mistake hiding the first from this view, or one of two mistakes, the other
+  // unseen here: pairs come first then, and it is named only when no pair does better.
+  const Tried* passing = nullptr;
+  const Tried* here_only = nullptr;
   for (Tried& t : tried) {
     render_edits(&t, nullptr, t.failing, t.rmse);
     if (std::getenv("SHADERCHECK_EXPLAIN_DEBUG"))
       std::fprintf(stderr, "repair %s `%s` -> `%s`: failing %ld of %ld\n", t.repair.op.c_str(),
                    stages_[t.stage].student->text.substr(t.repair.begin, t.repair.end - t.repair.begin).c_str(),
                    t.repair.replacement.c_str(), t.failing, base);
-    if (t.failing == 0) {
-      e.ran = e.found = e.verified = true;
-      e.causes.push_back(cause_of(t));
-      // One edit that puts back the names of two terms: both named ("a; or b").
-      const std::vector<std::string> terms = repair_terms(t.repair, stages_[t.stage].vertex);
-      e.causes.back().term = terms.front();
-      for (size_t k = 1; k < terms.size(); ++k) {
-        e.also.push_back(e.causes.back());
-        e.also.back().term = terms[k];
-      }
-      e.evidence = "your render matches the expected image (verified by rendering)";
-      e.candidates = rendered_;
-      return e;
+    if (t.failing != 0) continue;
+    if (holds_in_second_view(&t, nullptr)) {
+      passing = &t;
+      break;
     }
+    if (!here_only) here_only = &t;
   }
+  auto name_single = [&](const Tried* t) {
+    e.ran = e.found = e.verified = true;
+    e.causes.push_back(cause_of(*t));
+    // One edit that puts back the names of two terms: both named ("a; or b").
+    const std::vector<std::string> terms = repair_terms(t->repair, stages_[t->stage].vertex);
+    e.causes.back().term = terms.front();
+    for (size_t k = 1; k < terms.size(); ++k) {
+      e.also.push_back(e.causes.back());
+      e.also.back().term = terms[k];
+    }
+    e.evidence = "your render matches the expected image (verified by rendering)";
+    e.candidates = rendered_;
+    return e;
+  };
+  if (passing) return name_single(passing);
   // 2. Two edits: pairs of those that came nearest (by RMSE: fixing one of two
   // mistakes may leave every pixel failing, but nearer).
   // Two mistakes can also hide each other (a brighter and a narrower highlight), so
@@ -198,6 +257,7 @@ Explanation Search::run() {
   auto add = [&](const Tried* t, size_t upto) {
     if (pool.size() < upto && std::find(pool.begin(), pool.end(), t) == pool.end()) pool.push_back(t);
   };
+  if (here_only) pool.push_back(here_only);  // with the mistake this view does not show
   for (const Tried* t : both) add(t, kPairedEdits - 4);
   for (const Tried& t : tried)
     if (t.failing > 0 && t.repair.closer < 0) add(&t, kPairedEdits - 2);
@@ -211,7 +271,7 @@ Explanation Search::run() {
         std::fprintf(stderr, "pair %s `%s` + %s `%s`: failing %ld of %ld\n", pool[i]->repair.op.c_str(),
                      pool[i]->repair.replacement.c_str(), pool[j]->repair.op.c_str(),
                      pool[j]->repair.replacement.c_str(), fails, base);
-      if (fails != 0) continue;
+      if (fails != 0 || !holds_in_second_view(pool[i], pool[j])) continue;
       e.ran = e.found = e.verified = true;
       e.causes = {cause_of(*pool[i]), cause_of(*pool[j])};
       Cause& d = e.causes[1];
@@ -222,6 +282,7 @@ Explanation Search::run() {
       e.candidates = rendered_;
       return e;
     }
+  if (here_only) return name_single(here_only);
   // 3. A mistake of the reference's that gives the student's image.
   std::string closest;
   if (explain_by_mutants(e, closest)) return e;

@@ -3,7 +3,8 @@
 given the way a student submits them (a folder of their own: explain said nothing there before), run with
 one stage, run --watch --explain --fragment F (it explained F against F's own mutants before), and grade
 (results.json's cause carries the student's line). Each names the mistake at the line of the student's file
-where one edit fixes it, verified by rendering. SHADERCHECK and SOURCE_DIR from ctest."""
+where one edit fixes it, verified by rendering; an edit that passes in the case's view alone (a compensating
+one) is passed over for the one that also passes seen from elsewhere. SHADERCHECK and SOURCE_DIR from ctest."""
 import json, os, queue, re, shutil, subprocess, sys, tempfile, threading, time
 
 SC, SRC = os.environ["SHADERCHECK"], os.environ["SOURCE_DIR"]
@@ -143,4 +144,19 @@ for e in student["exercises"]:
 if not seen:
     fail("grade: no failing visible specular case")
 print(f"ok: grade names specular.frag:{AMBIENT_LINE}:{AMBIENT_COL} in results.json")
+# 5. Seen from elsewhere (explain/second_view.h): in materials-emerald-away the view vector made the light's
+#    takes away the highlight that an unnormalised light vector in reflect() (`reflect(-L, N)`, L = lightPos -
+#    FragPos) puts on the face in view; other views show it still there, so the light vector is named.
+UNNORM = os.path.join(SRC, "tests", "accuracy", "corpus", "materials", "fail", "batch2_reflect_unnormalised_lightvec.frag")
+report = os.path.join(tmp, "elsewhere.json")
+p = subprocess.run([SC, "run", os.path.join(SRC, "cases", "materials", "materials-emerald-away.yaml"), "--fragment",
+                    UNNORM, "--explain", "--no-lint", "-q", "--json", report], capture_output=True, text=True)
+if p.returncode != 1:
+    fail(f"run emerald-away: exit {p.returncode}: {p.stderr[-2000:]}")
+REFLECT_LINE = 1 + open(UNNORM).read().split("reflect(-L, N)")[0].count("\n")
+verified_at(causes(report), UNNORM, REFLECT_LINE, "light-direction")
+for d in causes(report).values():
+    if "`L` here; with `normalize(L)` your render matches" not in d["message"]:
+        fail(d["message"])
+print(f"ok: the compensating edit that suits one view is passed over; named at {REFLECT_LINE}")
 shutil.rmtree(tmp, ignore_errors=True)
