@@ -4,6 +4,7 @@
 # by `grade` in its workers.
 add_library(sc_explain STATIC
   cause_names.cpp
+  chapter_names.cpp
   explain.cpp
   explain_hook.cpp
   mutant_match.cpp
@@ -12,7 +13,8 @@ add_library(sc_explain STATIC
   repairs_local.cpp
   repair_order.cpp
   second_view.cpp
-  shader_view.cpp)
+  shader_view.cpp
+  term_of_name.cpp)
 target_include_directories(sc_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sc_explain PUBLIC sc_run sc_accuracy)
 target_link_libraries(shadercheck-engine PRIVATE sc_explain)

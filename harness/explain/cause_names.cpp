@@ -5,16 +5,17 @@
 #include <set>
 
 #include "accuracy/mutator_tokens.h"
+#include "explain/chapter_names.h"
+#include "explain/term_of_name.h"
 
 namespace sc {
+
+using naming::has;
+using naming::light_calls;
+using naming::lower;
+using naming::term_of_name;
+
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-bool has(const std::string& hay, const char* needle) { return lower(hay).find(needle) != std::string::npos; }
 
 // The variable a source line assigns: "vec3 ambient = ..." -> "ambient", "FragColor = ..." -> "FragColor".
 std::string assigned(const std::string& line) {
@@ -27,48 +28,7 @@ std::string assigned(const std::string& line) {
   return lhs.substr(b);
 }
 
-// The term a name (a uniform, a local, an output) belongs to.
-std::string term_of_name(const std::string& name) {
-  const std::string n = lower(name);
-  // The chapters after Materials: texture coordinates, attenuation, the spotlight's cone.
-  if (n.find("texcoord") != std::string::npos || n == "uv") return "texture-coordinates";
-  if (n.find("attenuation") != std::string::npos || n.find("constant") != std::string::npos ||
-      n.find("linear") != std::string::npos || n.find("quadratic") != std::string::npos || n == "distance")
-    return "attenuation";
-  if (n.find("outercutoff") != std::string::npos || n.find("epsilon") != std::string::npos ||
-      n.find("intensity") != std::string::npos)
-    return "spotlight-edge";
-  if (n.find("cutoff") != std::string::npos || n == "theta") return "spotlight-cutoff";
-  if (n.find("shininess") != std::string::npos) return "shininess";
-  if (n.find("ambient") != std::string::npos) return "ambient";
-  if (n.find("diffuse") != std::string::npos || n == "diff") return "diffuse";
-  if (n.find("spec") != std::string::npos) return "specular";
-  if (n == "lightcolor" || n == "lightcolour") return "light-colour";
-  if (n == "objectcolor" || n == "objectcolour") return "object-colour";
-  if (n == "lightpos" || n == "light.position" || n == "lightdir" ||
-      n.find("direction") != std::string::npos) return "light-direction";
-  if (n == "viewpos" || n == "viewdir") return "view-direction";
-  if (n.find("reflect") != std::string::npos || n.find("halfway") != std::string::npos) return "reflection";
-  if (n == "norm" || n == "normal" || n == "anormal") return "normal";
-  if (n == "fragpos" || n == "model" || n == "view" || n == "projection" || n == "gl_position" || n == "apos")
-    return "position";
-  if (n == "fragcolor" || n == "result") return "output";
-  return "";
-}
-
 bool is_colour(const std::string& term) { return term == "light-colour" || term == "object-colour"; }
-
-// The places `text` calls a function whose name has "light" in it (`result += CalcPointLight(`),
-// not those that declare one (`vec3 CalcPointLight(`): after punctuation or `return`.
-int light_calls(const std::string& text) {
-  const std::vector<Token> t = tokenize(text);
-  int n = 0;
-  for (size_t k = 1; k + 1 < t.size(); ++k)
-    if (t[k].kind == Token::ident && t[k + 1].text == "(" && lower(t[k].text).find("light") != std::string::npos &&
-        (t[k - 1].kind == Token::punct || t[k - 1].text == "return"))
-      ++n;
-  return n;
-}
 
 // The lighting term an accumulation the edit sits in adds (`color += 0.5 * spec * lightColor;`
 // adds the specular term), by the names left in it after the edit; "" when the statement is no
@@ -123,118 +83,6 @@ std::string removed_part(const std::string& before, const std::string& after) {
   while (last > first && (b[last].text == "*" || b[last].text == "+")) --last;
   return before.substr(b[first].begin, b[last].end - b[first].begin);
 }
-
-namespace {
-
-// The map a sampler name stands for: material.diffuse -> diffuse-map.
-std::string map_term(const std::string& text) {
-  const std::string n = lower(text);
-  if (n.find("specular") != std::string::npos) return "specular-map";
-  if (n.find("diffuse") != std::string::npos) return "diffuse-map";
-  return "";
-}
-
-// The sampler a texture() call in `text` reads ("material.specular"), or "".
-std::string sampler_in(const std::string& text) {
-  const size_t at = text.find("texture(");
-  if (at == std::string::npos) return "";
-  const size_t b = at + 8, e = text.find_first_of(",)", b);
-  return e == std::string::npos ? "" : text.substr(b, e - b);
-}
-
-// The operators of the chapters after Materials (mutator_operators.h), and the
-// old ones where they touch those chapters' names. False when `m` is none of them.
-bool name_chapter_cause(const Mutant& m, const std::string& lhs, const std::string& where, CauseName& c) {
-  if (m.op == "swap-texcoords" || m.op == "flip-texcoords" || m.op == "drop-texcoords") {
-    c.term = "texture-coordinates";
-    const char* what = m.op == "swap-texcoords" ? "swapped (s and t exchanged)"
-                       : m.op == "flip-texcoords" ? "flipped (1 - t)"
-                                                  : "not passed on (every fragment reads one texel)";
-    c.phrase = "the texture coordinates are " + std::string(what) + ": " + code_quote(m.after) + " instead of " +
-               code_quote(m.before) + where;
-    return true;
-  }
-  if (m.op == "drop-map") {
-    const std::string sampler = sampler_in(m.before);
-    c.term = map_term(sampler).empty() ? "diffuse-map" : map_term(sampler);
-    c.phrase = "the " + std::string(c.term == "specular-map" ? "specular" : "diffuse") + " map is not used (" +
-               code_quote(m.before) + " reads as white, " + code_quote(m.after) + ")" + where;
-    return true;
-  }
-  if (m.op == "swap-uniform" && (m.context.find("texture(") != std::string::npos) && !map_term(m.before).empty() &&
-      !map_term(m.after).empty() && sampler_in(m.context).find(m.before) != std::string::npos) {
-    c.term = map_term(m.before);
-    c.phrase = "the " + std::string(c.term == "specular-map" ? "specular" : "diffuse") + " map is replaced by " +
-               code_quote(m.after) + " (" + code_quote(m.after) + " sampled where " + code_quote(m.before) + " belongs)" + where;
-    return true;
-  }
-  if (m.op == "drop-negation") {
-    c.term = term_of_name(m.after).empty() ? "light-direction" : term_of_name(m.after);
-    if (c.term == "spotlight-cutoff" || has(m.context, "theta")) c.term = "spotlight-cutoff";
-    else c.term = "light-direction";
-    c.phrase = code_quote(m.before) + " is not negated (" + code_quote(m.after) + "): the light direction points from the "
-               "light into the scene, so the direction towards the light is its negation" + where;
-    return true;
-  }
-  if (m.op == "flip-compare") {
-    c.term = "spotlight-cutoff";
-    c.phrase = "the cut-off is compared the wrong way (" + code_quote(m.after) + " instead of " + code_quote(m.before) +
-               "): cosines grow towards the cone's axis, so inside the cone is theta > cutOff" + where;
-    return true;
-  }
-  if (m.op == "cutoff-angle") {
-    c.term = has(m.before, "outer") || has(m.context, "epsilon") || has(m.context, "intensity") ? "spotlight-edge"
-                                                                                             : "spotlight-cutoff";
-    c.phrase = "the cut-off is used as an angle (" + code_quote(m.after) + "): cutOff holds the cosine of the angle, "
-               "compared with the cosine theta" + where;
-    return true;
-  }
-  if (m.op == "drop-scaling") {
-    const std::string t = term_of_name(m.before.substr(m.before.find("*=") + 2));
-    c.term = t == "spotlight-edge" ? "spotlight-edge" : "attenuation";
-    c.phrase = code_quote(m.before) + " is left out: " +
-               (c.term == "attenuation" ? "the attenuation is not applied to " : "the spotlight's intensity is not applied to ") +
-               code_quote(lhs.empty() ? m.before.substr(0, m.before.find(' ')) : lhs);
-    return true;
-  }
-  if (m.op == "drop-light" || m.op == "loop-off-by-one") {
-    c.term = "lights";
-    c.phrase = m.op == "drop-light" ? "a light is left out of the sum: " + code_quote(m.before) + where
-                                    : "the light loop runs over one light too few (" + code_quote(m.after) + " instead of " +
-                                          code_quote(m.before) + ")" + where;
-    return true;
-  }
-  if (m.op == "swap-uniform" || m.op == "swap-sub" || m.op == "drop-call" || m.op == "scale-literal" ||
-      m.op == "drop-factor" || m.op == "drop-term") {
-    // Attenuation coefficients swapped, epsilon reversed, the intensity not clamped, ...
-    std::string t;
-    for (const std::string& name : {m.before, m.after, lhs}) {
-      const std::string x = term_of_name(name);
-      if (x == "attenuation" || x == "spotlight-edge" || x == "spotlight-cutoff" || x == "texture-coordinates")
-        t = x;
-      if (!t.empty()) break;
-    }
-    if (t.empty()) {
-      const std::string ctx = lower(m.context);
-      if (ctx.find("attenuation") != std::string::npos && m.op != "drop-term") t = "attenuation";
-      else if ((ctx.find("intensity") != std::string::npos || ctx.find("epsilon") != std::string::npos) &&
-               m.op != "drop-term")
-        t = "spotlight-edge";
-    }
-    if (t.empty()) return false;
-    c.term = t;
-    if (m.op == "swap-uniform") c.phrase = code_quote(m.after) + " is used where " + code_quote(m.before) + " belongs" + where;
-    else if (m.op == "swap-sub") c.phrase = code_quote(m.before) + " is reversed (" + code_quote(m.after) + ")" + where;
-    else if (m.op == "drop-call")
-      c.phrase = code_quote(m.before.substr(0, m.before.find('(')) + "()") + " is missing around " + code_quote(m.after) + where;
-    else if (m.op == "scale-literal") c.phrase = "the constant " + code_quote(m.before) + " is wrong" + where;
-    else c.phrase = code_quote(m.before) + " differs (like " + code_quote(m.after) + ")" + where;
-    return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 const std::vector<std::string>& cause_terms() {
   static const std::vector<std::string> t = {"ambient", "diffuse", "specular", "shininess", "light-colour",
@@ -328,57 +176,6 @@ CauseName name_cause(const Mutant& m, bool quote_line) {
 }
 
 namespace {
-
-// The terms of the chapters after Materials, for an edit of the student's file: what
-// the edit puts in or takes out decides, not the statement it sits in (a flipped
-// coordinate inside the specular line is about the texture coordinates).
-std::string chapter_repair_term(const Repair& r) {
-  std::vector<std::string> names = r.added;
-  names.insert(names.end(), r.removed.begin(), r.removed.end());
-  // The lights are a term where the shader sums several light functions' results (the
-  // multiple-lights chapter); a one-light shader's helper `calcLight(...)` is not.
-  const bool several_lights = light_calls(r.text) >= 2;
-  // Which light a light function is given (`pointLights[i]` for `pointLights[0]`): the lights.
-  if (several_lights && lower(r.inside).find("light") != std::string::npos) return "lights";
-  // A light function's call put back (`vec3 result = CalcDirLight(...)` for `vec3(0.0)`): a light
-  // left out of the sum, as drop-light's inverse is named.
-  const std::vector<Token> put_tokens = tokenize(r.replacement);
-  for (size_t k = 0; k + 1 < put_tokens.size(); ++k)
-    if (several_lights && put_tokens[k].kind == Token::ident && put_tokens[k + 1].text == "(" &&
-        lower(put_tokens[k].text).find("light") != std::string::npos &&
-        std::find(r.removed.begin(), r.removed.end(), put_tokens[k].text) == r.removed.end() &&
-        r.op != "restore-loop")
-      return "lights";
-  const bool sampling = r.inside == "texture" || std::find(names.begin(), names.end(), "texture") != names.end();
-  // A map used or left out: the sampler of the texture() call the edit puts in (else takes
-  // out); a sampler swapped inside texture(): the one put in.
-  const std::string put_sampler = sampler_in(r.replacement);
-  if (!put_sampler.empty() && !map_term(put_sampler).empty()) return map_term(put_sampler);
-  if (sampling)
-    for (const auto* list : {&r.added, &r.removed})
-      for (const std::string& n : *list)
-        if (!map_term(n).empty()) return map_term(n);
-  if (r.inside == "texture" && !map_term(r.replacement).empty()) return map_term(r.replacement);
-  // The coordinates changed and nothing else: texture coordinates.
-  bool coords = false, other = false;
-  for (const std::string& n : names) {
-    const std::string t = term_of_name(n);
-    if (t == "texture-coordinates") coords = true;
-    else if (!t.empty()) other = true;
-  }
-  const std::vector<Token> put = tokenize(r.replacement);
-  for (const Token& t : put)
-    if (t.kind == Token::ident && term_of_name(t.text) == "texture-coordinates") coords = true;
-  if (coords && !other) return "texture-coordinates";
-  // A cone's cut-off, its soft edge, the attenuation: any name of theirs the edit touches.
-  for (const char* term : {"spotlight-edge", "spotlight-cutoff", "attenuation"})
-    for (const std::string& n : names)
-      if (term_of_name(n) == term) return term;
-  for (const char* term : {"spotlight-edge", "spotlight-cutoff"})  // the soft edge's names first
-    for (const Token& t : put)
-      if (t.kind == Token::ident && term_of_name(t.text) == term) return term;
-  return "";
-}
 
 // The lighting terms of the names an edit puts back, in the order its text has them;
 // in the fragment stage FragPos is part of a direction, not a term of its own.
