@@ -33,12 +33,32 @@ bool is_colour(const std::string& term) { return term == "light-colour" || term 
 // The lighting term an accumulation the edit sits in adds (`color += 0.5 * spec * lightColor;`
 // adds the specular term), by the names left in it after the edit; "" when the statement is no
 // `+=` or names no term.
-std::string accumulated_term(const Repair& r) {
-  const std::vector<Token> t = tokenize(r.text);
+// The first token of the statement the edit sits in, in the edited text `t`.
+size_t statement_start(const std::vector<Token>& t, const Repair& r) {
   size_t k = 0;
   while (k < t.size() && t[k].end <= r.begin) ++k;
-  size_t first = k;
-  while (first > 0 && t[first - 1].text != ";" && t[first - 1].text != "{" && t[first - 1].text != "}") --first;
+  while (k > 0 && t[k - 1].text != ";" && t[k - 1].text != "{" && t[k - 1].text != "}") --k;
+  return k;
+}
+
+// The one term the names of the edited statement (after the edit) belong to, the variable it
+// assigns aside: `vec3 pos = normalize(FragPos)` is position, `vec3 colore = normalize(objectColor)`
+// object-colour; "" when they belong to none or to several (`color = lightColor * objectColor`).
+std::string statement_term(const Repair& r) {
+  const std::vector<Token> t = tokenize(r.text);
+  std::set<std::string> terms;
+  for (size_t j = statement_start(t, r); j < t.size() && t[j].text != ";" && t[j].text != "{"; ++j) {
+    const bool assigned_here = j + 1 < t.size() && (t[j + 1].text == "=" || t[j + 1].text == "+=");
+    if (t[j].kind != Token::ident || assigned_here) continue;
+    const std::string term = term_of_name(t[j].text);
+    if (!term.empty()) terms.insert(term);
+  }
+  return terms.size() == 1 ? *terms.begin() : "";
+}
+
+std::string accumulated_term(const Repair& r) {
+  const std::vector<Token> t = tokenize(r.text);
+  const size_t first = statement_start(t, r);
   if (first + 1 >= t.size() || t[first + 1].text != "+=") return "";
   for (size_t j = first + 2; j < t.size() && t[j].text != ";"; ++j) {
     if (t[j].kind != Token::ident) continue;
@@ -190,6 +210,37 @@ std::vector<std::string> restored_terms(const Repair& r, bool vertex) {
   return out;
 }
 
+// The locals the student declared that the edit leaves unused: names it takes out that the
+// edited text has once only, where they are declared (`vec3 ambientDiffuse = ...`), and that
+// held something other than what the edit puts in their place.
+std::vector<std::string> bypassed_locals(const Repair& r) {
+  const std::vector<Token> t = tokenize(r.text);
+  std::vector<std::pair<size_t, std::string>> found;  // where declared, in the order the text has them
+  for (const std::string& n : r.removed) {
+    int uses = 0;
+    size_t at = 0;
+    bool declared = false;
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (t[k].kind != Token::ident || t[k].text != n || (k > 0 && t[k - 1].text == ".")) continue;  // not `.r`
+      ++uses, at = k;
+      declared = k > 0 && (t[k - 1].text == "vec3" || t[k - 1].text == "vec4" || t[k - 1].text == "float");
+    }
+    if (uses != 1 || !declared) continue;
+    // A local that holds just what the edit puts in its place is right; how it is used is not
+    // (`vec4(1.0, colour)`, alpha first).
+    std::string held;
+    for (size_t k = at + 2; k < t.size() && t[k].text != ";"; ++k) held += t[k].text;
+    std::string put;
+    for (const Token& p : tokenize(r.replacement)) put += p.text;
+    if (at + 1 < t.size() && t[at + 1].text == "=" && !held.empty() && put.find(held) != std::string::npos) continue;
+    found.push_back({at, n});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> out;
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
+
 // An edit of the final colour that puts back two or more of the sum's terms, or both colours
 // of the product, at once: the way the colour is put together is what is wrong (a constant
 // white, a mix(), the lamp's shader), not one of the terms.
@@ -202,6 +253,43 @@ bool rebuilds_output(const std::vector<std::string>& restored) {
   return sum >= 2 || colours >= 2;
 }
 
+// The terms a local's definition names by whole names (`lightColor`, not `lightColor.r`).
+std::set<std::string> held_terms(const Repair& r, const std::string& local) {
+  const std::vector<Token> t = tokenize(r.text);
+  std::set<std::string> out;
+  for (size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k].text != local || t[k + 1].text != "=" || t[k - 1].kind != Token::ident) continue;
+    for (size_t j = k + 2; j < t.size() && t[j].text != ";"; ++j)
+      if (t[j].kind == Token::ident && !(j + 1 < t.size() && t[j + 1].text == ".") && !term_of_name(t[j].text).empty())
+        out.insert(term_of_name(t[j].text));
+  }
+  return out;
+}
+
+// The final colour's local of the student's own replaced by the reference's terms, and left
+// unused (`ambientDiffuse` -> `(ambientStrength * lightColor) + (diff * lightColor)`): the
+// mistake is in what the local holds, one of those terms, not in the way the output is made.
+// Those terms: the sum's when it puts back two of them, else the colours; none otherwise, and
+// none when a bypassed local names them all.
+std::vector<std::string> bypassed_terms(const Repair& r) {
+  if ((r.op != "restore-statement" && r.op != "restore-call") || bypassed_locals(r).empty()) return {};
+  const std::vector<std::string> restored = restored_terms(r, false);
+  if (!rebuilds_output(restored)) return {};
+  std::vector<std::string> sum, colours;
+  for (const std::string& t : restored) (is_colour(t) ? colours : sum).push_back(t);
+  std::vector<std::string>& named = sum.size() >= 2 ? sum : colours;
+  // A local that already names every one of them whole holds how they are put together
+  // (`result = ambient * diffuse * specular`): that is the output.
+  for (const std::string& local : bypassed_locals(r)) {
+    const std::set<std::string> held = held_terms(r, local);
+    bool all = true;
+    for (const std::string& t : named) all = all && held.count(t);
+    if (all) return {};
+  }
+  if (named.size() > 2) named.resize(2);
+  return named;
+}
+
 }  // namespace
 
 std::vector<std::string> repair_terms(const Repair& r, bool vertex) {
@@ -209,11 +297,18 @@ std::vector<std::string> repair_terms(const Repair& r, bool vertex) {
   // The object's colour multiplied into a term added after the product with it
   // (`result += specular`): how the colour is put together, or the colour missing there.
   if (one == "output" && r.op == "add-factor" && r.reused) return {"output", "object-colour"};
+  if (one == "output" && !vertex && !bypassed_terms(r).empty()) return bypassed_terms(r);
   // A vertex shader's statement is about one thing (the position, or the normal).
   if (vertex || one == "output" || (r.op != "restore-statement" && r.op != "restore-call")) return {one};
   // Names of two terms put back by one edit: both mistakes, named together ("a; or b").
   std::vector<std::string> restored = restored_terms(r, vertex);
   if (restored.size() < 2 || !chapter_repair_term(r).empty()) return {one};
+  // The vectors of one term's statement put back (`dot(norm, lightDir)` for `cos(angolo)` in
+  // `diff = ...`): that term's computation is what is wrong, not two mistakes.
+  const std::string own = term_of_name(r.assigns);
+  if ((own == "ambient" || own == "diffuse" || own == "specular") &&
+      std::find(restored.begin(), restored.end(), own) == restored.end())
+    return {one};
   for (const std::string& n : r.removed) {  // a name of a third term taken out is what is wrong (halfwayDir)
     const std::string t = term_of_name(n);
     if (!t.empty() && std::find(restored.begin(), restored.end(), t) == restored.end()) return {one};
@@ -226,6 +321,8 @@ std::string repair_term(const Repair& r, bool vertex) {
   const std::string fallback = vertex ? "position" : "output";
   std::string of_statement = term_of_name(r.assigns);
   if (vertex && (lower(r.assigns) == "normal")) of_statement = "normal";
+  // A local of the student's own that names no term (`pos`, `colore`): the term its statement is about.
+  if (of_statement.empty() && !vertex && !r.assigns.empty()) of_statement = statement_term(r);
   if (of_statement.empty()) of_statement = fallback;
   // Whatever the vertex shader's normal statement gets wrong (view * model, the matrices of the
   // position) is about the normal.
@@ -303,6 +400,21 @@ std::string repair_term(const Repair& r, bool vertex) {
     // A factor too many in a term the student adds up in one variable (`color += 0.5 * spec *
     // diff * lightColor;`): that term, not the variable's.
     if (r.op == "remove-factor" && !accumulated_term(r).empty()) return accumulated_term(r);
+    // A factor missing from such a term (`result += light.diffuse * max(dot(n, l), 0.0)` without
+    // material.diffuse): that term too; a colour missing is the colour's (below).
+    if (r.op == "add-factor" && colour(r.added).empty() && !accumulated_term(r).empty()) return accumulated_term(r);
+    // A term added to the colour once too often (`result = result + specular;` after `result +=
+    // specular;`): that term.
+    if (r.op == "remove-statement")
+      for (const std::string& n : r.removed) {
+        const std::string t = term_of_name(n);
+        if (t == "ambient" || t == "diffuse" || t == "specular") return t;
+      }
+    // The reflection vector put back where the student's code has a name of its own that names
+    // no term (a halfway vector `H = normalize(L + V)`): the reflection.
+    if (of_statement != "output" && r.replacement.find("reflect(") != std::string::npos && !r.removed.empty() &&
+        first_term(r.removed).empty())
+      return "reflection";
     // Only the exponent taken out (`pow(spec, SHININESS)` -> `spec`): the shininess, applied twice.
     if ((r.op == "restore-statement" || r.op == "restore-call") && r.added.empty() && !r.removed.empty() &&
         first_term(r.removed) == "shininess")
@@ -390,6 +502,13 @@ std::string edit_phrase(const std::string& original, const Repair& edit, const s
   if (r.replacement.empty()) return code_quote(here) + " " + where + " is one too many; without it";
   if (!r.one_range && r.copies.empty())
     return code_quote(here) + " " + where + "; with " + code_quote(r.replacement) + " (everywhere)";
+  if (!bypassed_terms(edit).empty() && repair_term(edit, false) == "output") {
+    const std::vector<std::string> locals = bypassed_locals(edit);
+    where += " (the mistake is in what ";
+    for (size_t k = 0; k < locals.size(); ++k)
+      where += (k == 0 ? "" : k + 1 == locals.size() ? " or " : ", ") + code_quote(locals[k]);
+    where += locals.size() > 1 ? " hold)" : " holds)";
+  }
   return code_quote(here) + " " + where + "; with " + code_quote(r.replacement);
 }
 

@@ -15,15 +15,13 @@
 #include "explain/cause_names.h"
 #include "explain/repairs.h"
 #include "explain/shader_view.h"
+#include "explain_test_util.h"
 
 namespace sc {
 namespace {
 
-std::string shipped(const std::string& name) {
-  std::string text;
-  EXPECT_TRUE(read_text_file(std::string(SC_SOURCE_DIR) + "/shaders/" + name, text)) << name;
-  return text;
-}
+using namespace test;  // NOLINT: the shared helpers of explain_test_util.h
+
 
 const char* kStudent = R"(#version 330 core
 out vec4 color;
@@ -99,11 +97,6 @@ TEST(Align, PairsTheStudentsNamesWithTheReferences) {
     }
 }
 
-const Repair* find_text(const std::vector<Repair>& rs, const std::string& text) {
-  for (const Repair& r : rs)
-    if (r.text == text) return &r;
-  return nullptr;
-}
 
 TEST(Repairs, ConstantRestoredInTheStudentsOwnCode) {
   ShaderView s(kStudent), r(shipped("specular.frag"));
@@ -128,25 +121,8 @@ TEST(Repairs, UnusedTermPutBackInTheStudentsNames) {
   EXPECT_EQ(repair_term(*rp, false), "specular");
 }
 
-// The reference's text with `from` written as `to` (the student's mistake).
-std::string mistake(const std::string& shader, const std::string& from, const std::string& to) {
-  std::string text = shipped(shader);
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
-// The terms of the repair that gives back `fixed` (the reference, unless given), or {"none"}.
-std::vector<std::string> terms_of_fix(const std::string& shader, const std::string& student, bool vertex,
-                                      const std::string& fixed = "") {
-  ShaderView s(student), r(shipped(shader));
-  const auto rs = make_repairs(s, &r, 1000);
-  const Repair* rp = find_text(rs, fixed.empty() ? shipped(shader) : fixed);
-  return rp ? repair_terms(*rp, vertex) : std::vector<std::string>{"none"};
-}
 
-using Terms = std::vector<std::string>;
 
 // The naming conventions of docs/GRADING.md ("Which term a note names").
 TEST(RepairTerms, TheWayTheColourIsPutTogetherIsOutput) {
@@ -206,13 +182,6 @@ TEST(RepairTerms, TheColourThatBelongs) {
   EXPECT_EQ(terms_of_fix("basic_lighting.frag", dotted, false, dot_fixed), Terms{"light-direction"});
 }
 
-// The phrase of the repair of `student` that gives `fixed` ("none" when no repair does).
-std::string phrase_of_fix(const std::string& shader, const std::string& student, const std::string& fixed) {
-  ShaderView s(student), r(shipped(shader));
-  const auto rs = make_repairs(s, &r, 1000);
-  const Repair* rp = find_text(rs, fixed);
-  return rp ? edit_phrase(student, *rp, "here") : "none";
-}
 
 // Mistakes written in forms of the students' own: a swizzle, a statement too many, a constant
 // kept in a macro, pow()'s arguments exchanged, a colour doubled.

@@ -1,0 +1,44 @@
+#version 330 core
+// cause: light-direction
+struct Material {
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+    float shininess;
+};
+uniform Material material;
+
+struct Light {
+    vec3 position;
+
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+};
+
+uniform Light light;
+
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 viewPos;
+
+void main()
+{
+    // ambiente
+    vec3 ambient = light.ambient * material.ambient;
+
+    // diffusa
+    vec3 norm = normalize(Normal);
+    vec3 lightDir = normalize(light.diffuse - FragPos);
+    float diff = max(dot(norm, lightDir), 0.0);
+    vec3 diffuse = light.diffuse * (diff * material.diffuse);
+
+    // speculare
+    vec3 viewDir = normalize(viewPos - FragPos);
+    vec3 reflectDir = reflect(-lightDir, norm);
+    float spec = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess);
+    vec3 specular = light.specular * (spec * material.specular);
+
+    FragColor = vec4(ambient + diffuse + specular, 1.0);
+}
