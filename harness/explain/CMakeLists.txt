@@ -12,7 +12,7 @@ add_library(sc_explain STATIC
   repairs.cpp
   repairs_local.cpp
   repair_order.cpp
-  second_view.cpp
+  other_views.cpp
   shader_view.cpp
   term_of_name.cpp)
 target_include_directories(sc_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

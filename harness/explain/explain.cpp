@@ -11,7 +11,7 @@
 #include "explain/cause_names.h"
 #include "explain/mutant_match.h"
 #include "explain/repairs.h"
-#include "explain/second_view.h"
+#include "explain/other_views.h"
 #include "explain/shader_view.h"
 #include "run/draw_case.h"
 #include "run/golden_match.h"
@@ -58,9 +58,9 @@ class Search {
   // Failing pixels against the expected image (0: it passes; -1: not comparable), and the RMSE.
   long failing(const Image& img, double& rmse) const;
   bool render_edits(const Tried* a, const Tried* b, long& fails, double& rmse);
-  // An edit that passes in the case's view passes seen from elsewhere too (second_view.h),
+  // An edit that passes in the case's view passes seen from elsewhere too (other_views.h),
   // against the reference's renders there.
-  bool holds_in_second_view(const Tried* a, const Tried* b);
+  bool holds_elsewhere(const Tried* a, const Tried* b);
 
   Cause cause_of(const Tried& t) const;
   bool explain_by_mutants(Explanation& e, std::string& closest);
@@ -73,7 +73,7 @@ class Search {
   const Image* expected_ = nullptr;
   int rendered_ = 0;
   int max_candidates_ = 0;  // for these shaders (explain_candidates)
-  // The other views (second_view.h) and the reference's render in each, drawn when the
+  // The other views (other_views.h) and the reference's render in each, drawn when the
   // first edit passes.
   struct Elsewhere {
     CaseSpec spec;
@@ -131,7 +131,7 @@ bool Search::render_edits(const Tried* a, const Tried* b, long& fails, double& r
   return true;
 }
 
-bool Search::holds_in_second_view(const Tried* a, const Tried* b) {
+bool Search::holds_elsewhere(const Tried* a, const Tried* b) {
   if (!have_ref_) return true;  // nothing to look from elsewhere with
   if (others_.empty())
     for (size_t k = 0; k <= std::size(kOtherViews); ++k) {
@@ -220,7 +220,7 @@ Explanation Search::run() {
                    stages_[t.stage].student->text.substr(t.repair.begin, t.repair.end - t.repair.begin).c_str(),
                    t.repair.replacement.c_str(), t.failing, base);
     if (t.failing != 0) continue;
-    if (holds_in_second_view(&t, nullptr)) {
+    if (holds_elsewhere(&t, nullptr)) {
       passing = &t;
       break;
     }
@@ -271,7 +271,7 @@ Explanation Search::run() {
         std::fprintf(stderr, "pair %s `%s` + %s `%s`: failing %ld of %ld\n", pool[i]->repair.op.c_str(),
                      pool[i]->repair.replacement.c_str(), pool[j]->repair.op.c_str(),
                      pool[j]->repair.replacement.c_str(), fails, base);
-      if (fails != 0 || !holds_in_second_view(pool[i], pool[j])) continue;
+      if (fails != 0 || !holds_elsewhere(pool[i], pool[j])) continue;
       e.ran = e.found = e.verified = true;
       e.causes = {cause_of(*pool[i]), cause_of(*pool[j])};
       Cause& d = e.causes[1];

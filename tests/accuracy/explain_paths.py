@@ -144,7 +144,7 @@ for e in student["exercises"]:
 if not seen:
     fail("grade: no failing visible specular case")
 print(f"ok: grade names specular.frag:{AMBIENT_LINE}:{AMBIENT_COL} in results.json")
-# 5. Seen from elsewhere (explain/second_view.h): in materials-emerald-away the view vector made the light's
+# 5. Seen from elsewhere (explain/other_views.h): in materials-emerald-away the view vector made the light's
 #    takes away the highlight that an unnormalised light vector in reflect() (`reflect(-L, N)`, L = lightPos -
 #    FragPos) puts on the face in view; other views show it still there, so the light vector is named.
 UNNORM = os.path.join(SRC, "tests", "accuracy", "corpus", "materials", "fail", "batch2_reflect_unnormalised_lightvec.frag")

@@ -52,7 +52,7 @@ add_executable(render_probe render_probe.cpp)
 target_link_libraries(render_probe PRIVATE sc_render sc_glcontext sc_binding sc_cases sc_core)
 
 # The explainer's reading of a student's shader, its repairs and its phrases (no GL).
-sc_unit_test(unit_explain_test explain_test.cpp repair_terms_test.cpp second_view_test.cpp)
+sc_unit_test(unit_explain_test explain_test.cpp repair_terms_test.cpp other_views_test.cpp)
 target_link_libraries(unit_explain_test PRIVATE sc_explain GTest::gtest_main)
 # Textures, camera values and angles in case files; generators and content keys; declared array sizes.
 sc_unit_test(unit_case_values_test case_values_test.cpp)

@@ -1,4 +1,4 @@
-#include "explain/second_view.h"
+#include "explain/other_views.h"
 
 #include <cctype>
 #include <cmath>

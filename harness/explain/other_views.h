@@ -1,4 +1,4 @@
-// A second look at a case, for telling a real fix from one that only suits the case's
+// Other looks at a case, for telling a real fix from one that only suits the case's
 // view (docs/GRADING.md, "Which term is wrong", step 1). An edit can make one image pass
 // by undoing the mistake, or by a second mistake that hides the first from that camera
 // and light alone: in materials-emerald-away the view vector made the light's removes

@@ -1,11 +1,11 @@
-// The other views explain draws a passing edit in (explain/second_view.h): the camera
+// The other views explain draws a passing edit in (explain/other_views.h): the camera
 // and the lights moved, the camera's own viewPos and the colours left alone, and the
 // highlight view's light mirrored about the face the camera sees most.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "explain/second_view.h"
+#include "explain/other_views.h"
 
 namespace sc {
 namespace {
@@ -30,7 +30,7 @@ CaseSpec lab_case() {
 
 double length(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
-TEST(SecondView, TurnsTheCameraAndTheLightsNotTheColoursOrViewPos) {
+TEST(OtherViews, TurnsTheCameraAndTheLightsNotTheColoursOrViewPos) {
   const CaseSpec spec = lab_case();
   const CaseSpec seen = other_view(spec, {90.0, -90.0});
   // The camera 90 degrees about its up axis (y) through the target: (x, z) -> (z, -x), as far away.
@@ -49,7 +49,7 @@ TEST(SecondView, TurnsTheCameraAndTheLightsNotTheColoursOrViewPos) {
   EXPECT_EQ(seen.objects[0].uniforms[3].values, spec.objects[0].uniforms[3].values);  // a colour
 }
 
-TEST(SecondView, HighlightViewMirrorsTheViewAboutTheFaceInView) {
+TEST(OtherViews, HighlightViewMirrorsTheViewAboutTheFaceInView) {
   const CaseSpec spec = lab_case();
   const CaseSpec seen = highlight_view(spec);
   EXPECT_EQ(seen.camera.position, spec.camera.position);
@@ -63,7 +63,7 @@ TEST(SecondView, HighlightViewMirrorsTheViewAboutTheFaceInView) {
   EXPECT_EQ(seen.objects[0].uniforms[1].values, light);
 }
 
-TEST(SecondView, HighlightViewFollowsTheModelsTurnAndScale) {
+TEST(OtherViews, HighlightViewFollowsTheModelsTurnAndScale) {
   CaseSpec spec = lab_case();
   spec.camera.position = {3.0, 0.0, 0.0};
   spec.objects[0].model.axis = {0, 1, 0};
