@@ -215,6 +215,8 @@ std::vector<std::string> restored_terms(const Repair& r, bool vertex) {
 // held something other than what the edit puts in their place.
 std::vector<std::string> bypassed_locals(const Repair& r) {
   const std::vector<Token> t = tokenize(r.text);
+  std::string put;  // what the edit puts in, without spaces
+  for (const Token& p : tokenize(r.replacement)) put += p.text;
   std::vector<std::pair<size_t, std::string>> found;  // where declared, in the order the text has them
   for (const std::string& n : r.removed) {
     int uses = 0;
@@ -230,8 +232,6 @@ std::vector<std::string> bypassed_locals(const Repair& r) {
     // (`vec4(1.0, colour)`, alpha first).
     std::string held;
     for (size_t k = at + 2; k < t.size() && t[k].text != ";"; ++k) held += t[k].text;
-    std::string put;
-    for (const Token& p : tokenize(r.replacement)) put += p.text;
     if (at + 1 < t.size() && t[at + 1].text == "=" && !held.empty() && put.find(held) != std::string::npos) continue;
     found.push_back({at, n});
   }
@@ -297,7 +297,10 @@ std::vector<std::string> repair_terms(const Repair& r, bool vertex) {
   // The object's colour multiplied into a term added after the product with it
   // (`result += specular`): how the colour is put together, or the colour missing there.
   if (one == "output" && r.op == "add-factor" && r.reused) return {"output", "object-colour"};
-  if (one == "output" && !vertex && !bypassed_terms(r).empty()) return bypassed_terms(r);
+  if (one == "output" && !vertex) {
+    std::vector<std::string> bypassed = bypassed_terms(r);
+    if (!bypassed.empty()) return bypassed;
+  }
   // A vertex shader's statement is about one thing (the position, or the normal).
   if (vertex || one == "output" || (r.op != "restore-statement" && r.op != "restore-call")) return {one};
   // Names of two terms put back by one edit: both mistakes, named together ("a; or b").
@@ -399,10 +402,12 @@ std::string repair_term(const Repair& r, bool vertex) {
       return term_of_name(r.replacement);
     // A factor too many in a term the student adds up in one variable (`color += 0.5 * spec *
     // diff * lightColor;`): that term, not the variable's.
-    if (r.op == "remove-factor" && !accumulated_term(r).empty()) return accumulated_term(r);
     // A factor missing from such a term (`result += light.diffuse * max(dot(n, l), 0.0)` without
     // material.diffuse): that term too; a colour missing is the colour's (below).
-    if (r.op == "add-factor" && colour(r.added).empty() && !accumulated_term(r).empty()) return accumulated_term(r);
+    if (r.op == "remove-factor" || (r.op == "add-factor" && colour(r.added).empty())) {
+      const std::string accumulated = accumulated_term(r);
+      if (!accumulated.empty()) return accumulated;
+    }
     // A term added to the colour once too often (`result = result + specular;` after `result +=
     // specular;`): that term.
     if (r.op == "remove-statement")
@@ -476,7 +481,10 @@ std::string repair_term(const Repair& r, bool vertex) {
     const std::string t = first_term(r.added);
     return t.empty() ? fallback : t;
   }
-  if (r.op == "restore-constant" && !accumulated_term(r).empty()) return accumulated_term(r);
+  if (r.op == "restore-constant") {
+    const std::string accumulated = accumulated_term(r);
+    if (!accumulated.empty()) return accumulated;
+  }
   if (r.op == "add-call" && !r.added.empty() && r.added[0] == "normalize") {
     // The direction that was not unit length.
     const std::string t = term_of_name(r.replacement.substr(10, r.replacement.size() - 11));
